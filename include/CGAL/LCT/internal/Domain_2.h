@@ -1,0 +1,384 @@
+// Copyright (c) 2026 LCT_mesh_optimization contributors. All rights reserved.
+// This file is part of the LCT_mesh_optimization package for CGAL.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s)     : LCT_mesh_optimization contributors
+#ifndef CGAL_LCT_INTERNAL_DOMAIN_2_H
+#define CGAL_LCT_INTERNAL_DOMAIN_2_H
+
+// Building the 2D working mesh: from a polygonal domain (outer boundary and holes) through a
+// CGAL constrained Delaunay triangulation of the boundary vertices (the paper's initial mesh),
+// or from a given triangulation (points + triangles); and exporting it back to arrays.
+
+#include <CGAL/LCT/internal/Triangle_mesh_2.h>
+#include <CGAL/LCT/internal/metric_tensors.h>
+#include <CGAL/LCT/Exceptions.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/intersections.h>
+
+#include <cmath>
+#include <list>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace LCT {
+namespace internal {
+
+typedef std::vector<Vec<2>> Polygon_loop_2;
+
+/// signed area of a closed loop (counter-clockwise positive)
+inline double loop_area(const Polygon_loop_2& l)
+{
+  double a = 0;
+  for(std::size_t i = 0; i < l.size(); ++i) {
+    const Vec<2>& p = l[i];
+    const Vec<2>& q = l[(i + 1) % l.size()];
+    a += p[0] * q[1] - p[1] * q[0];
+  }
+  return 0.5 * a;
+}
+
+/// Check a polygonal domain: at least one loop, loops of >= 3 distinct points, finite coordinates,
+/// no two segments intersecting except consecutive ones at their shared end, non-zero area.
+inline void validate_polygon_domain(const std::vector<Polygon_loop_2>& loops)
+{
+  typedef Exact_predicates_inexact_constructions_kernel K;
+  if(loops.empty()) throw Invalid_input_error("empty domain: no boundary loop given");
+  struct S { K::Segment_2 s; std::size_t loop, idx, n; };
+  std::vector<S> segs;
+  double total = 0;
+  for(std::size_t L = 0; L < loops.size(); ++L) {
+    const auto& l = loops[L];
+    if(l.size() < 3)
+      throw Invalid_input_error("boundary loop " + std::to_string(L) + " has " + std::to_string(l.size()) +
+                                " vertices; a closed polygon needs at least 3");
+    for(std::size_t i = 0; i < l.size(); ++i) {
+      if(!l[i].allFinite())
+        throw Invalid_input_error("boundary loop " + std::to_string(L) + ": vertex " + std::to_string(i) +
+                                  " has a non-finite coordinate");
+      const Vec<2>& p = l[i];
+      const Vec<2>& q = l[(i + 1) % l.size()];
+      if(p == q)
+        throw Invalid_input_error("boundary loop " + std::to_string(L) + ": vertices " + std::to_string(i) +
+                                  " and " + std::to_string((i + 1) % l.size()) + " coincide");
+      segs.push_back({K::Segment_2(K::Point_2(p[0], p[1]), K::Point_2(q[0], q[1])), L, i, l.size()});
+    }
+    total += std::abs(loop_area(l));
+  }
+  if(!(total > 0)) throw Invalid_input_error("zero-area domain");
+  // bounding-box filtered all-pairs intersection test
+  std::vector<std::size_t> order(segs.size());
+  for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+    return segs[x].s.bbox().xmin() < segs[y].s.bbox().xmin();
+  });
+  for(std::size_t oi = 0; oi < order.size(); ++oi) {
+    const S& A = segs[order[oi]];
+    const Bbox_2 ba = A.s.bbox();
+    for(std::size_t oj = oi + 1; oj < order.size(); ++oj) {
+      const S& B = segs[order[oj]];
+      const Bbox_2 bb = B.s.bbox();
+      if(bb.xmin() > ba.xmax()) break;
+      if(!do_overlap(ba, bb)) continue;
+      const bool adjacent = A.loop == B.loop &&
+                            ((A.idx + 1) % A.n == B.idx || (B.idx + 1) % B.n == A.idx);
+      if(adjacent) {
+        // consecutive segments may only share their common end point: check overlap (collinear fold)
+        const auto res = CGAL::intersection(A.s, B.s);
+        if(res && boost::get<K::Segment_2>(&*res))
+          throw Invalid_input_error("self-intersecting boundary: segments " + std::to_string(A.idx) + " and " +
+                                    std::to_string(B.idx) + " of loop " + std::to_string(A.loop) + " overlap");
+        continue;
+      }
+      if(CGAL::do_intersect(A.s, B.s))
+        throw Invalid_input_error("self-intersecting boundary: segment " + std::to_string(A.idx) + " of loop " +
+                                  std::to_string(A.loop) + " intersects segment " + std::to_string(B.idx) +
+                                  " of loop " + std::to_string(B.loop));
+    }
+  }
+}
+
+/// Split every boundary segment into pieces of metric length about `target` (at least one piece).
+template <typename MetricField>
+std::vector<std::vector<std::pair<Vec<2>, int>>>
+discretise_boundary(const std::vector<Polygon_loop_2>& loops, const MetricField& metric, double target,
+                    std::vector<Segment_2>& segments)
+{
+  std::vector<std::vector<std::pair<Vec<2>, int>>> out; // (point, segment index of the piece starting here)
+  for(const auto& l : loops) {
+    out.emplace_back();
+    for(std::size_t i = 0; i < l.size(); ++i) {
+      const Vec<2> a = l[i], b = l[(i + 1) % l.size()];
+      const int s = int(segments.size());
+      segments.push_back({a, b});
+      // metric length by the midpoint rule on 64 pieces
+      const int nq = 64;
+      std::vector<double> cum(nq + 1, 0.);
+      for(int k = 0; k < nq; ++k) {
+        const Vec<2> p = a + (b - a) * ((k + 0.5) / nq);
+        const Mat<2> M = metric(p);
+        check_spd<2>(M, p, "metric field");
+        const Vec<2> e = (b - a) / nq;
+        cum[k + 1] = cum[k] + std::sqrt(e.dot(M * e));
+      }
+      const int pieces = std::max(1, int(std::lround(cum[nq] / target)));
+      out.back().push_back({a, s});
+      int k = 0;
+      for(int j = 1; j < pieces; ++j) {
+        const double want = cum[nq] * j / pieces;
+        while(k < nq && cum[k + 1] < want) ++k;
+        const double f = (cum[k + 1] > cum[k]) ? (want - cum[k]) / (cum[k + 1] - cum[k]) : 0.;
+        out.back().push_back({a + (b - a) * ((k + f) / nq), s});
+      }
+    }
+  }
+  return out;
+}
+
+/// Constrained Delaunay triangulation of the boundary vertices, domain = odd nesting level.
+template <typename MetricField>
+void build_mesh_from_polygon(const std::vector<Polygon_loop_2>& loops, const MetricField& metric,
+                             double boundary_edge_length, Triangle_mesh_2& mesh)
+{
+  validate_polygon_domain(loops);
+  typedef Exact_predicates_inexact_constructions_kernel K;
+  typedef Triangulation_vertex_base_with_info_2<int, K> Vb;
+  typedef Constrained_triangulation_face_base_2<K> Cfb;
+  typedef Triangulation_face_base_with_info_2<int, K, Cfb> Fb;
+  typedef Triangulation_data_structure_2<Vb, Fb> Tds;
+  typedef Constrained_Delaunay_triangulation_2<K, Tds, Exact_predicates_tag> CDT;
+
+  mesh = Triangle_mesh_2();
+  std::vector<Segment_2>& segments = mesh.segments;
+  auto pieces = discretise_boundary(loops, metric, boundary_edge_length, segments);
+  CDT cdt;
+  std::map<std::pair<int, int>, int> edge_seg;
+  int next_id = 0;
+  for(const auto& loop : pieces) {
+    std::vector<CDT::Vertex_handle> vh;
+    for(const auto& pc : loop) {
+      auto h = cdt.insert(K::Point_2(pc.first[0], pc.first[1]));
+      if(h->info() == 0 && h->point() == K::Point_2(pc.first[0], pc.first[1]) && h->info() == 0) {}
+      vh.push_back(h);
+    }
+    for(std::size_t i = 0; i < vh.size(); ++i) {
+      auto a = vh[i], b = vh[(i + 1) % vh.size()];
+      cdt.insert_constraint(a, b);
+    }
+  }
+  for(auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) v->info() = next_id++;
+  if(cdt.number_of_vertices() != [&] { std::size_t n = 0; for(auto& l : pieces) n += l.size(); return n; }())
+    throw Invalid_input_error("boundary loops touch each other (a vertex is shared or lies on another loop)");
+  // segment index of every boundary piece
+  for(const auto& loop : pieces)
+    for(std::size_t i = 0; i < loop.size(); ++i) {
+      CDT::Vertex_handle a, b;
+      // locate by exact point equality
+      (void)a; (void)b;
+    }
+  std::map<std::pair<double, double>, int> id_of;
+  for(auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
+    id_of[{v->point().x(), v->point().y()}] = v->info();
+  for(const auto& loop : pieces)
+    for(std::size_t i = 0; i < loop.size(); ++i) {
+      const auto& p = loop[i].first;
+      const auto& q = loop[(i + 1) % loop.size()].first;
+      const int a = id_of.at({p[0], p[1]}), b = id_of.at({q[0], q[1]});
+      edge_seg[{std::min(a, b), std::max(a, b)}] = loop[i].second;
+    }
+  // nesting levels (CGAL's polygon_triangulation example)
+  for(auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info() = -1;
+  std::list<CDT::Edge> border;
+  auto mark = [&](CDT::Face_handle start, int index) {
+    if(start->info() != -1) return;
+    std::list<CDT::Face_handle> queue;
+    queue.push_back(start);
+    while(!queue.empty()) {
+      CDT::Face_handle fh = queue.front();
+      queue.pop_front();
+      if(fh->info() == -1) {
+        fh->info() = index;
+        for(int i = 0; i < 3; i++) {
+          CDT::Edge e(fh, i);
+          CDT::Face_handle n = fh->neighbor(i);
+          if(n->info() == -1) {
+            if(cdt.is_constrained(e)) border.push_back(e);
+            else queue.push_back(n);
+          }
+        }
+      }
+    }
+  };
+  mark(cdt.infinite_face(), 0);
+  while(!border.empty()) {
+    CDT::Edge e = border.front();
+    border.pop_front();
+    CDT::Face_handle n = e.first->neighbor(e.second);
+    if(n->info() == -1) mark(n, e.first->info() + 1);
+  }
+  // import
+  std::vector<Vec<2>> pts(cdt.number_of_vertices());
+  for(auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
+    pts[v->info()] = Vec<2>(v->point().x(), v->point().y());
+  for(const auto& p : pts) mesh.add_vertex(p, Mat<2>::Identity(), FREE_VERTEX, -1);
+  for(auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    if(f->info() % 2 != 1) continue;
+    mesh.add_triangle(f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info(), 0);
+  }
+  if(mesh.number_of_triangles() == 0) throw Invalid_input_error("empty domain: no triangle inside the boundary");
+  mesh.build_adjacency();
+  for(int t = 0; t < int(mesh.v.size()); ++t)
+    for(int i = 0; i < 3; ++i) {
+      const int a = mesh.v[t][next3(i)], b = mesh.v[t][prev3(i)];
+      auto it = edge_seg.find({std::min(a, b), std::max(a, b)});
+      if(it != edge_seg.end()) mesh.eseg[t][i] = it->second;
+    }
+  mesh.classify_vertices();
+}
+
+/// Build the working mesh from a triangulation. Boundary edges, and the listed `constrained`
+/// edges, become constrained; maximal collinear chains of them form the segments along which
+/// vertices slide. Triangles are reoriented counter-clockwise if all are clockwise; a mix of
+/// orientations, a degenerate triangle or a non-manifold edge throws Invalid_input_error.
+inline void build_mesh_from_triangles(const std::vector<Vec<2>>& pts, const std::vector<std::array<int, 3>>& tris,
+                                      const std::vector<std::array<int, 2>>& constrained, Triangle_mesh_2& mesh,
+                                      const std::vector<int>& corners = std::vector<int>())
+{
+  mesh = Triangle_mesh_2();
+  if(tris.empty()) throw Invalid_input_error("empty domain: the mesh has no triangle");
+  for(std::size_t i = 0; i < pts.size(); ++i) {
+    if(!pts[i].allFinite()) throw Invalid_input_error("vertex " + std::to_string(i + 1) + " has a non-finite coordinate");
+    mesh.add_vertex(pts[i], Mat<2>::Identity(), FREE_VERTEX, -1);
+  }
+  int npos = 0, nneg = 0;
+  for(std::size_t t = 0; t < tris.size(); ++t) {
+    for(int k = 0; k < 3; ++k)
+      if(tris[t][k] < 0 || tris[t][k] >= int(pts.size()))
+        throw Invalid_input_error("triangle " + std::to_string(t + 1) + " has a vertex index out of range");
+    const double a = signed_volume<2>({{pts[tris[t][0]], pts[tris[t][1]], pts[tris[t][2]]}});
+    if(a > 0) ++npos; else if(a < 0) ++nneg;
+    else throw Invalid_input_error("triangle " + std::to_string(t + 1) + " is degenerate (zero area)");
+  }
+  const bool flip = nneg > npos;
+  if(npos > 0 && nneg > 0) {
+    for(std::size_t t = 0; t < tris.size(); ++t) {
+      const double a = signed_volume<2>({{pts[tris[t][0]], pts[tris[t][1]], pts[tris[t][2]]}});
+      if((a < 0) != flip)
+        throw Invalid_input_error("triangle " + std::to_string(t + 1) + " is inverted (orientation opposite to the rest of the mesh)");
+    }
+  }
+  for(const auto& t : tris) {
+    if(flip) mesh.add_triangle(t[0], t[2], t[1], 0);
+    else mesh.add_triangle(t[0], t[1], t[2], 0);
+  }
+  mesh.build_adjacency();
+  for(std::size_t i = 0; i < pts.size(); ++i)
+    if(mesh.vtri[i] < 0) throw Invalid_input_error("vertex " + std::to_string(i + 1) + " is not used by any triangle");
+  // constrained edges: boundary + listed
+  std::map<std::pair<int, int>, int> cons;
+  for(const auto& e : constrained) cons[{std::min(e[0], e[1]), std::max(e[0], e[1])}] = -1;
+  std::vector<std::array<int, 2>> cedges; // (a,b) list
+  for(int t = 0; t < int(mesh.v.size()); ++t)
+    for(int i = 0; i < 3; ++i) {
+      const int a = mesh.v[t][next3(i)], b = mesh.v[t][prev3(i)];
+      const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+      if(mesh.n[t][i] < 0 || cons.count(key)) {
+        if(mesh.n[t][i] < 0 || a < b) cedges.push_back({{key.first, key.second}});
+        cons[key] = -1;
+      }
+    }
+  // group into collinear chains: union-find over edges sharing a vertex of degree 2 with collinear directions
+  std::map<int, std::vector<int>> inc; // vertex -> constrained edge ids
+  std::vector<std::array<int, 2>> E;
+  for(auto& kv : cons) E.push_back({{kv.first.first, kv.first.second}});
+  for(int e = 0; e < int(E.size()); ++e) { inc[E[e][0]].push_back(e); inc[E[e][1]].push_back(e); }
+  std::vector<int> parent(E.size());
+  for(std::size_t i = 0; i < parent.size(); ++i) parent[i] = int(i);
+  std::function<int(int)> find = [&](int x) { return parent[x] == x ? x : parent[x] = find(parent[x]); };
+  std::vector<char> is_corner(pts.size(), 0);
+  for(int c : corners) if(c >= 0 && c < int(pts.size())) is_corner[c] = 1;
+  for(auto& kv : inc) {
+    const int vtx = kv.first;
+    if(kv.second.size() != 2 || is_corner[vtx]) continue;
+    const auto& e1 = E[kv.second[0]];
+    const auto& e2 = E[kv.second[1]];
+    const Vec<2> d1 = pts[e1[0] == vtx ? e1[1] : e1[0]] - pts[vtx];
+    const Vec<2> d2 = pts[e2[0] == vtx ? e2[1] : e2[0]] - pts[vtx];
+    const double cr = d1[0] * d2[1] - d1[1] * d2[0];
+    if(std::abs(cr) <= 1e-9 * d1.norm() * d2.norm() && d1.dot(d2) < 0)
+      parent[find(kv.second[0])] = find(kv.second[1]);
+  }
+  // a segment per chain: from the two extreme points along the chain direction
+  std::map<int, int> seg_of_root;
+  std::vector<int> seg_of_edge(E.size());
+  for(int e = 0; e < int(E.size()); ++e) {
+    const int r = find(e);
+    auto it = seg_of_root.find(r);
+    if(it == seg_of_root.end()) {
+      it = seg_of_root.emplace(r, int(mesh.segments.size())).first;
+      mesh.segments.push_back({pts[E[e][0]], pts[E[e][1]]});
+    }
+    seg_of_edge[e] = it->second;
+  }
+  // extend segment end points to the chain extremes
+  for(int e = 0; e < int(E.size()); ++e) {
+    Segment_2& s = mesh.segments[seg_of_edge[e]];
+    const Vec<2> d = s.b - s.a;
+    for(int k = 0; k < 2; ++k) {
+      const Vec<2>& p = pts[E[e][k]];
+      const double t = (p - s.a).dot(d) / d.squaredNorm();
+      if(t < 0) s.a = p;
+      else if(t > 1) s.b = p;
+    }
+  }
+  std::map<std::pair<int, int>, int> eid;
+  for(int e = 0; e < int(E.size()); ++e) eid[{E[e][0], E[e][1]}] = seg_of_edge[e];
+  for(int t = 0; t < int(mesh.v.size()); ++t)
+    for(int i = 0; i < 3; ++i) {
+      const int a = mesh.v[t][next3(i)], b = mesh.v[t][prev3(i)];
+      auto it = eid.find({std::min(a, b), std::max(a, b)});
+      if(it != eid.end()) mesh.eseg[t][i] = it->second;
+    }
+  mesh.classify_vertices();
+  for(int c : corners) if(c >= 0 && c < int(pts.size())) { mesh.kind[c] = CORNER_VERTEX; mesh.seg[c] = -1; }
+}
+
+/// Compact export: live vertices renumbered 0..n-1, triangles counter-clockwise
+inline void export_mesh(const Triangle_mesh_2& mesh, std::vector<Vec<2>>& pts, std::vector<std::array<int, 3>>& tris,
+                        std::vector<std::array<int, 2>>* boundary_edges = nullptr,
+                        std::vector<int>* boundary_edge_segment = nullptr,
+                        std::vector<int>* vertex_kind = nullptr)
+{
+  std::vector<int> id(mesh.point.size(), -1);
+  pts.clear(); tris.clear();
+  if(vertex_kind) vertex_kind->clear();
+  for(int i = 0; i < int(mesh.point.size()); ++i)
+    if(mesh.vertex_alive(i)) {
+      id[i] = int(pts.size());
+      pts.push_back(mesh.point[i]);
+      if(vertex_kind) vertex_kind->push_back(mesh.kind[i]);
+    }
+  if(boundary_edges) boundary_edges->clear();
+  if(boundary_edge_segment) boundary_edge_segment->clear();
+  for(int t = 0; t < int(mesh.v.size()); ++t) {
+    if(!mesh.alive[t]) continue;
+    tris.push_back({{id[mesh.v[t][0]], id[mesh.v[t][1]], id[mesh.v[t][2]]}});
+    if(boundary_edges)
+      for(int i = 0; i < 3; ++i)
+        if(mesh.eseg[t][i] >= 0 && (mesh.n[t][i] < 0 || mesh.v[t][next3(i)] < mesh.v[t][prev3(i)])) {
+          boundary_edges->push_back({{id[mesh.v[t][next3(i)]], id[mesh.v[t][prev3(i)]]}});
+          if(boundary_edge_segment) boundary_edge_segment->push_back(mesh.eseg[t][i]);
+        }
+  }
+}
+
+} // namespace internal
+} // namespace LCT
+} // namespace CGAL
+
+#endif // CGAL_LCT_INTERNAL_DOMAIN_2_H

@@ -1,0 +1,491 @@
+// Copyright (c) 2026 LCT_mesh_optimization contributors. All rights reserved.
+// This file is part of the LCT_mesh_optimization package for CGAL.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s)     : LCT_mesh_optimization contributors
+#ifndef CGAL_LCT_INTERNAL_OPTIMIZER_2_H
+#define CGAL_LCT_INTERNAL_OPTIMIZER_2_H
+
+// The drivers of Sections 3.3-3.4 on the 2D working mesh: relaxation pass (Newton vertex updates
+// with backtracking line search, vertices in order of their previous displacement), flip pass
+// (energy-decreasing flips until none applies), edge-length regularisation (metric split and
+// collapse, beta = 1.5), and the alternating outer loop.
+//
+// Departure from the paper (documented in the manual): a quality guard. A vertex move, flip or
+// collapse is rejected when it lowers the smallest metric quality xi of the affected triangles
+// below min(its current value, quality_guard). Pure energy minimisation otherwise collapses
+// triangles along under-resolved fronts (Example II), which are genuine energy minima.
+
+#include <CGAL/LCT/internal/core.h>
+#include <CGAL/LCT/internal/line_search.h>
+#include <CGAL/LCT/internal/Triangle_mesh_2.h>
+#include <CGAL/LCT/internal/metric_tensors.h>
+#include <CGAL/Mesh_optimization_return_code.h>
+#include <CGAL/Real_timer.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <vector>
+
+namespace CGAL {
+namespace LCT {
+namespace internal {
+
+/// Progress report passed to the visitor after each outer iteration
+struct Iteration_info
+{
+  int iteration = 0;
+  std::size_t vertices = 0, triangles = 0;
+  std::size_t splits = 0, collapses = 0, flips = 0, moves = 0;
+  double energy = 0.;
+  double seconds = 0.;
+};
+
+struct Optimizer_options
+{
+  double time_limit = 0.;          // seconds, 0 = none
+  int max_iterations = 0;          // outer iterations, 0 = automatic cap
+  double convergence = 0.02;       // mean of the largest 1/500 metric moves
+  double freeze_bound = 0.01;      // metric move below which a vertex freezes
+  bool do_freeze = true;
+  double target_edge_length = 1.;  // L
+  double edge_length_ratio = 1.5;  // beta
+  bool refine = true;              // false: pure relaxation, vertex count kept
+  double quality_guard = 0.5;      // see above; 0 disables the guard
+  double flip_area_floor = 1e-8;   // relative to the bounding-box area
+  int max_inner_iterations = 100;  // relaxation+flip sweeps per outer iteration (final phase)
+  std::function<void(const Iteration_info&)> visitor;
+};
+
+struct Optimizer_statistics
+{
+  std::size_t vertex_updates = 0, accepted_moves = 0, flips = 0, splits = 0, collapses = 0;
+  int outer_iterations = 0, relaxation_sweeps = 0;
+  double seconds = 0.;
+};
+
+template <typename MetricField>
+class Optimizer_2
+{
+public:
+  typedef Vec<2> V2;
+  typedef Mat<2> M2;
+
+  Optimizer_2(Triangle_mesh_2& m, const MetricField& metric, const Optimizer_options& o)
+    : m_mesh(m), m_metric(metric), m_opt(o)
+  {
+    V2 lo = V2::Constant(std::numeric_limits<double>::max()), hi = -lo;
+    for(int i = 0; i < int(m.point.size()); ++i)
+      if(m.vertex_alive(i)) { lo = lo.cwiseMin(m.point[i]); hi = hi.cwiseMax(m.point[i]); }
+    m_bbox_area = (hi - lo).prod();
+    m_area_floor = o.flip_area_floor * m_bbox_area;
+    m_last_move.assign(m.point.size(), std::numeric_limits<double>::max());
+  }
+
+  M2 metric_at(const V2& p) const
+  {
+    M2 M = m_metric(p);
+    check_spd<2>(M, p, "metric field");
+    return M;
+  }
+
+  /// re-evaluate the cached tensors at every vertex
+  void update_tensors()
+  {
+    for(int i = 0; i < int(m_mesh.point.size()); ++i)
+      if(m_mesh.vertex_alive(i)) m_mesh.tensor[i] = metric_at(m_mesh.point[i]);
+  }
+
+  double total_energy() const
+  {
+    double e = 0.;
+    for(int t = 0; t < int(m_mesh.v.size()); ++t)
+      if(m_mesh.alive[t]) e += simplex_energy<2>(m_mesh.triangle_points(t), m_mesh.triangle_tensor(t));
+    return e;
+  }
+
+  double quality(int t) const { return triangle_quality(m_mesh.triangle_points(t), m_mesh.triangle_tensor(t)); }
+
+  double metric_edge_length(int a, int b) const
+  {
+    return metric_length<2>(m_mesh.point[a], m_mesh.point[b], m_mesh.tensor[a], m_mesh.tensor[b]);
+  }
+
+  // ------------------------------------------------------------------ vertex relaxation
+  /// One Newton update with line search of vertex a. Returns the metric length of the move.
+  double relax_vertex(int a)
+  {
+    Triangle_mesh_2& m = m_mesh;
+    if(m.kind[a] == CORNER_VERTEX) return 0.;
+    m.star(a, m_star);
+    const std::size_t ns = m_star.size();
+    if(ns == 0) return 0.;
+    m_b.resize(ns); m_c.resize(ns);
+    const V2 p0 = m.point[a];
+    const M2 Ma = m.tensor[a];
+    V2 g = V2::Zero();
+    M2 h = M2::Zero();
+    double e0 = 0., q0 = 1.;
+    for(std::size_t k = 0; k < ns; ++k) {
+      const int t = m_star[k];
+      const int i = m.index_in(t, a);
+      m_b[k] = m.v[t][next3(i)]; m_c[k] = m.v[t][prev3(i)];
+      const Simplex_points<2> P = {{p0, m.point[m_b[k]], m.point[m_c[k]]}};
+      const M2 H = (Ma + m.tensor[m_b[k]] + m.tensor[m_c[k]]) / 3.;
+      e0 += simplex_energy<2>(P, H);
+      simplex_vertex_derivatives<2>(P, H, 0, g, h);
+      if(m_opt.quality_guard > 0) q0 = std::min(q0, triangle_quality(P, H));
+    }
+    V2 step;
+    if(m.kind[a] == SEGMENT_VERTEX) {
+      const Segment_2& s = m.segments[m.seg[a]];
+      Eigen::Matrix<double, 2, 1> B = (s.b - s.a).normalized();
+      step = constrained_newton_step<2, 1>(g, h, B);
+    } else {
+      step = constrained_newton_step<2, 2>(g, h, M2::Identity());
+    }
+    ++m_stats.vertex_updates;
+    if(!step.allFinite() || step.squaredNorm() == 0.) return 0.;
+    const double guard = std::min(q0, m_opt.quality_guard);
+    V2 best_p = p0;
+    M2 best_M = Ma;
+    auto try_position = [&](double alpha, double& e) -> bool {
+      V2 p = p0 + alpha * step;
+      if(m.kind[a] == SEGMENT_VERTEX) p = m.segments[m.seg[a]].project(p);
+      // orientation first (cheap), then the metric at the trial position
+      for(std::size_t k = 0; k < ns; ++k) {
+        const Simplex_points<2> P = {{p, m.point[m_b[k]], m.point[m_c[k]]}};
+        if(!(signed_volume<2>(P) > 0.)) return false;
+      }
+      M2 Mp = m_metric(p);
+      if(!is_spd<2>(Mp)) check_spd<2>(Mp, p, "metric field");
+      e = 0.;
+      for(std::size_t k = 0; k < ns; ++k) {
+        const Simplex_points<2> P = {{p, m.point[m_b[k]], m.point[m_c[k]]}};
+        const M2 H = (Mp + m.tensor[m_b[k]] + m.tensor[m_c[k]]) / 3.;
+        e += simplex_energy<2>(P, H);
+        if(m_opt.quality_guard > 0 && triangle_quality(P, H) < guard) return false;
+      }
+      best_p = p; best_M = Mp;
+      return true;
+    };
+    const double alpha = backtracking_line_search(e0, try_position);
+    if(alpha == 0.) return 0.;
+    ++m_stats.accepted_moves;
+    const V2 d = best_p - p0;
+    m.point[a] = best_p;
+    m.tensor[a] = best_M;
+    return std::sqrt(std::max(0., d.dot(Ma * d)));
+  }
+
+  /// One sweep over the active vertices in decreasing order of their previous displacement.
+  /// Returns the convergence measure: mean of the largest 1/500 metric moves.
+  double relaxation_sweep()
+  {
+    Triangle_mesh_2& m = m_mesh;
+    if(m_last_move.size() < m.point.size()) m_last_move.resize(m.point.size(), std::numeric_limits<double>::max());
+    m_order.clear();
+    for(int i = 0; i < int(m.point.size()); ++i)
+      if(m.vertex_alive(i) && m.kind[i] != CORNER_VERTEX &&
+         (!m_opt.do_freeze || m_last_move[i] >= m_opt.freeze_bound))
+        m_order.push_back(i);
+    std::sort(m_order.begin(), m_order.end(), [&](int x, int y) { return m_last_move[x] > m_last_move[y]; });
+    m_moves.clear();
+    std::vector<int> wake;
+    for(int a : m_order) {
+      const double d = relax_vertex(a);
+      m_last_move[a] = d;
+      m_moves.push_back(d);
+      if(m_opt.do_freeze && d >= m_opt.freeze_bound) wake.push_back(a);
+    }
+    // neighbours of moved vertices are active again
+    if(m_opt.do_freeze)
+      for(int a : wake) {
+        m.neighbors(a, m_star, m_nbrs);
+        for(int b : m_nbrs)
+          if(m_last_move[b] < m_opt.freeze_bound) m_last_move[b] = m_opt.freeze_bound;
+      }
+    ++m_stats.relaxation_sweeps;
+    if(m_moves.empty()) return 0.;
+    const std::size_t k = std::max<std::size_t>(1, m_moves.size() / 500);
+    std::nth_element(m_moves.begin(), m_moves.begin() + (k - 1), m_moves.end(), std::greater<double>());
+    double s = 0.;
+    for(std::size_t i = 0; i < k; ++i) s += m_moves[i];
+    return s / double(k);
+  }
+
+  void wake_vertex(int a)
+  {
+    if(a >= int(m_last_move.size())) m_last_move.resize(a + 1, std::numeric_limits<double>::max());
+    m_last_move[a] = std::numeric_limits<double>::max();
+  }
+
+  // ------------------------------------------------------------------ flips
+  /// energy-decreasing flip test of the edge opposite v[t][i]
+  bool flip_improves(int t, int i) const
+  {
+    const Triangle_mesh_2& m = m_mesh;
+    const int t2 = m.n[t][i];
+    const int i2 = m.neighbor_index(t2, t);
+    const int a = m.v[t][i], b = m.v[t][next3(i)], c = m.v[t][prev3(i)], d = m.v[t2][i2];
+    const Simplex_points<2> P1 = {{m.point[a], m.point[b], m.point[d]}};
+    const Simplex_points<2> P2 = {{m.point[d], m.point[c], m.point[a]}};
+    // new triangles must be positively oriented and not degenerate
+    if(!(signed_volume<2>(P1) > m_area_floor) || !(signed_volume<2>(P2) > m_area_floor)) return false;
+    const M2 H1 = (m.tensor[a] + m.tensor[b] + m.tensor[d]) / 3.;
+    const M2 H2 = (m.tensor[d] + m.tensor[c] + m.tensor[a]) / 3.;
+    const M2 H0 = m.triangle_tensor(t), H3 = m.triangle_tensor(t2);
+    const Simplex_points<2> Q1 = m.triangle_points(t), Q2 = m.triangle_points(t2);
+    const double e_old = simplex_energy<2>(Q1, H0) + simplex_energy<2>(Q2, H3);
+    const double e_new = simplex_energy<2>(P1, H1) + simplex_energy<2>(P2, H2);
+    if(!(e_new < e_old * (1. - 1e-12))) return false;
+    if(m_opt.quality_guard > 0) {
+      const double q_old = std::min(triangle_quality(Q1, H0), triangle_quality(Q2, H3));
+      const double q_new = std::min(triangle_quality(P1, H1), triangle_quality(P2, H2));
+      if(q_new < std::min(q_old, m_opt.quality_guard)) return false;
+    }
+    return true;
+  }
+
+  /// flips until none applies; returns the number of flips
+  std::size_t flip_pass()
+  {
+    Triangle_mesh_2& m = m_mesh;
+    std::vector<std::pair<int, int>> stack;
+    for(int t = 0; t < int(m.v.size()); ++t)
+      if(m.alive[t])
+        for(int i = 0; i < 3; ++i)
+          if(m.n[t][i] > t && m.eseg[t][i] < 0) stack.emplace_back(t, m.v[t][next3(i)] * 0 + i);
+    std::size_t nf = 0;
+    const std::size_t cap = 50 * m.number_of_triangles() + 1000;
+    while(!stack.empty() && nf < cap) {
+      auto [t, i] = stack.back();
+      stack.pop_back();
+      if(!m.alive[t] || m.n[t][i] < 0 || m.eseg[t][i] >= 0) continue;
+      if(!flip_improves(t, i)) continue;
+      if(!m.flip_is_topologically_valid(t, i)) continue;
+      const int t2 = m.n[t][i];
+      m.flip(t, i);
+      ++nf;
+      for(int k = 0; k < 3; ++k) {
+        if(m.n[t][k] >= 0 && m.n[t][k] != t2 && m.eseg[t][k] < 0) stack.emplace_back(t, k);
+        if(m.n[t2][k] >= 0 && m.n[t2][k] != t && m.eseg[t2][k] < 0) stack.emplace_back(t2, k);
+      }
+      for(int k = 0; k < 3; ++k) { wake_vertex(m.v[t][k]); wake_vertex(m.v[t2][k]); }
+    }
+    m_stats.flips += nf;
+    return nf;
+  }
+
+  // ------------------------------------------------------------------ regularisation
+  /// find a triangle t and index i such that the edge opposite v[t][i] is (a, b)
+  bool find_edge(int a, int b, int& t_out, int& i_out)
+  {
+    if(!m_mesh.vertex_alive(a) || !m_mesh.vertex_alive(b)) return false;
+    m_mesh.star(a, m_star);
+    for(int t : m_star) {
+      const int ia = m_mesh.index_in(t, a);
+      if(m_mesh.v[t][next3(ia)] == b) { t_out = t; i_out = prev3(ia); return true; }
+      if(m_mesh.v[t][prev3(ia)] == b) { t_out = t; i_out = next3(ia); return true; }
+    }
+    return false;
+  }
+
+  std::size_t split_pass()
+  {
+    Triangle_mesh_2& m = m_mesh;
+    const double Lmax = m_opt.edge_length_ratio * m_opt.target_edge_length;
+    std::vector<std::pair<double, std::pair<int, int>>> cand;
+    for(int t = 0; t < int(m.v.size()); ++t)
+      if(m.alive[t])
+        for(int i = 0; i < 3; ++i) {
+          const int a = m.v[t][next3(i)], b = m.v[t][prev3(i)];
+          if(m.n[t][i] >= 0 && a > b) continue; // each edge once
+          const double l = metric_edge_length(a, b);
+          if(l > Lmax) cand.push_back({l, {a, b}});
+        }
+    std::sort(cand.begin(), cand.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    std::size_t ns = 0;
+    for(const auto& c : cand) {
+      if(time_is_up()) break;
+      int t, i;
+      if(!find_edge(c.second.first, c.second.second, t, i)) continue;
+      const int a = c.second.first, b = c.second.second;
+      V2 p = 0.5 * (m.point[a] + m.point[b]);
+      if(m.eseg[t][i] >= 0) p = m.segments[m.eseg[t][i]].project(p);
+      const M2 Mp = metric_at(p);
+      const int nv = m.split_edge(t, i, p, Mp);
+      wake_vertex(nv); wake_vertex(a); wake_vertex(b);
+      ++ns;
+    }
+    m_stats.splits += ns;
+    return ns;
+  }
+
+  /// try to collapse vertex `a` into vertex `b` (b kept at `target`); checks everything
+  bool try_collapse(int a, int b, const V2& target)
+  {
+    Triangle_mesh_2& m = m_mesh;
+    if(!m.collapse_is_topologically_valid(a, b, m_star, m_nbrs, m_nbrs2)) return false;
+    const M2 Mt = metric_at(target);
+    const double Lmax = m_opt.edge_length_ratio * m_opt.target_edge_length;
+    // old quality around a and b, new triangles around a (those not containing b)
+    double q_old = 1.;
+    m.star(b, m_star2);
+    for(int t : m_star2) q_old = std::min(q_old, quality(t));
+    m.star(a, m_star);
+    bool ok = true;
+    double q_new = 1.;
+    for(int t : m_star) {
+      const int ia = m.index_in(t, a);
+      if(m.index_in(t, b) >= 0) { q_old = std::min(q_old, quality(t)); continue; }
+      q_old = std::min(q_old, quality(t));
+      const int x = m.v[t][next3(ia)], y = m.v[t][prev3(ia)];
+      const Simplex_points<2> P = {{target, m.point[x], m.point[y]}};
+      if(!(signed_volume<2>(P) > m_area_floor)) { ok = false; break; }
+      const M2 H = (Mt + m.tensor[x] + m.tensor[y]) / 3.;
+      q_new = std::min(q_new, triangle_quality(P, H));
+      // no new edge longer than beta L (prevents split/collapse cycles)
+      if(metric_length<2>(target, m.point[x], Mt, m.tensor[x]) > Lmax ||
+         metric_length<2>(target, m.point[y], Mt, m.tensor[y]) > Lmax) { ok = false; break; }
+    }
+    if(!ok) return false;
+    // b's own triangles (not containing a) when b moves
+    if(target != m.point[b]) {
+      m.star(b, m_star2);
+      for(int t : m_star2) {
+        if(m.index_in(t, a) >= 0) continue;
+        const int ib = m.index_in(t, b);
+        const int x = m.v[t][next3(ib)], y = m.v[t][prev3(ib)];
+        const Simplex_points<2> P = {{target, m.point[x], m.point[y]}};
+        if(!(signed_volume<2>(P) > m_area_floor)) return false;
+        const M2 H = (Mt + m.tensor[x] + m.tensor[y]) / 3.;
+        q_new = std::min(q_new, triangle_quality(P, H));
+        if(metric_length<2>(target, m.point[x], Mt, m.tensor[x]) > Lmax ||
+           metric_length<2>(target, m.point[y], Mt, m.tensor[y]) > Lmax) return false;
+      }
+    }
+    if(m_opt.quality_guard > 0 && q_new < std::min(q_old, m_opt.quality_guard)) return false;
+    m.collapse(a, b, target, Mt);
+    wake_vertex(b);
+    m.neighbors(b, m_star, m_nbrs);
+    for(int x : m_nbrs) wake_vertex(x);
+    return true;
+  }
+
+  std::size_t collapse_pass()
+  {
+    Triangle_mesh_2& m = m_mesh;
+    const double Lmin = m_opt.target_edge_length / m_opt.edge_length_ratio;
+    std::vector<std::pair<double, std::pair<int, int>>> cand;
+    for(int t = 0; t < int(m.v.size()); ++t)
+      if(m.alive[t])
+        for(int i = 0; i < 3; ++i) {
+          const int a = m.v[t][next3(i)], b = m.v[t][prev3(i)];
+          if(m.n[t][i] >= 0 && a > b) continue;
+          const double l = metric_edge_length(a, b);
+          if(l < Lmin) cand.push_back({l, {a, b}});
+        }
+    std::sort(cand.begin(), cand.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    std::size_t nc = 0;
+    for(const auto& c : cand) {
+      if(time_is_up()) break;
+      const int a = c.second.first, b = c.second.second;
+      int t, i;
+      if(!find_edge(a, b, t, i)) continue;
+      if(metric_edge_length(a, b) >= Lmin) continue; // changed since
+      const bool constrained = m.eseg[t][i] >= 0;
+      // candidate (removed, kept, position) triples
+      bool done = false;
+      auto allowed = [&](int r, int k) {
+        if(m.kind[r] == CORNER_VERTEX) return false;
+        if(m.kind[r] == SEGMENT_VERTEX) return constrained && m.eseg[t][i] == m.seg[r];
+        return true; // free vertex (interior)
+      };
+      if(m.kind[a] == FREE_VERTEX && m.kind[b] == FREE_VERTEX)
+        done = try_collapse(a, b, 0.5 * (m.point[a] + m.point[b]));
+      if(!done && allowed(a, b)) done = try_collapse(a, b, m.point[b]);
+      if(!done && allowed(b, a)) done = try_collapse(b, a, m.point[a]);
+      if(done) ++nc;
+    }
+    m_stats.collapses += nc;
+    return nc;
+  }
+
+  // ------------------------------------------------------------------ outer loop
+  bool time_is_up() const { return m_opt.time_limit > 0 && m_timer.time() >= m_opt.time_limit; }
+
+  Mesh_optimization_return_code run()
+  {
+    m_timer.start();
+    update_tensors();
+    const int max_outer = m_opt.max_iterations > 0 ? m_opt.max_iterations : 1000;
+    Mesh_optimization_return_code rc = MAX_ITERATION_NUMBER_REACHED;
+    bool converged = false;
+    for(int it = 1; it <= max_outer; ++it) {
+      Iteration_info info;
+      info.iteration = it;
+      std::size_t ns = 0, nc = 0;
+      if(m_opt.refine) {
+        ns = split_pass();
+        nc = collapse_pass();
+      }
+      const bool topo_changed = ns + nc > 0;
+      // relax + flip; while the regularisation still changes a lot, a few sweeps are enough
+      const int inner = (topo_changed && ns + nc > m_mesh.number_of_vertices() / 50)
+                          ? 3 : m_opt.max_inner_iterations;
+      const std::size_t flips0 = m_stats.flips, moves0 = m_stats.accepted_moves;
+      double conv = 0.;
+      bool frozen = false;
+      for(int k = 0; k < inner; ++k) {
+        if(time_is_up()) break;
+        conv = relaxation_sweep();
+        const std::size_t nf = flip_pass();
+        if(m_order.empty() && nf == 0) { frozen = true; break; }
+        if(conv < m_opt.convergence && nf == 0) break;
+      }
+      ++m_stats.outer_iterations;
+      info.vertices = m_mesh.number_of_vertices();
+      info.triangles = m_mesh.number_of_triangles();
+      info.splits = ns; info.collapses = nc;
+      info.flips = m_stats.flips - flips0;
+      info.moves = m_stats.accepted_moves - moves0;
+      info.seconds = m_timer.time();
+      if(m_opt.visitor) { info.energy = total_energy(); m_opt.visitor(info); }
+      if(time_is_up()) { rc = TIME_LIMIT_REACHED; break; }
+      if(!topo_changed && (conv < m_opt.convergence || frozen)) {
+        converged = true;
+        rc = frozen ? ALL_VERTICES_FROZEN : CONVERGENCE_REACHED;
+        break;
+      }
+      if(!m_opt.refine && it >= 1 && (conv < m_opt.convergence || frozen)) {
+        converged = true;
+        rc = frozen ? ALL_VERTICES_FROZEN : CONVERGENCE_REACHED;
+        break;
+      }
+    }
+    (void)converged;
+    m_stats.seconds = m_timer.time();
+    return rc;
+  }
+
+  const Optimizer_statistics& statistics() const { return m_stats; }
+
+private:
+  Triangle_mesh_2& m_mesh;
+  const MetricField& m_metric;
+  Optimizer_options m_opt;
+  double m_bbox_area = 1., m_area_floor = 0.;
+  std::vector<double> m_last_move, m_moves;
+  std::vector<int> m_order, m_star, m_star2, m_nbrs, m_nbrs2, m_b, m_c;
+  Optimizer_statistics m_stats;
+  Real_timer m_timer;
+};
+
+} // namespace internal
+} // namespace LCT
+} // namespace CGAL
+
+#endif // CGAL_LCT_INTERNAL_OPTIMIZER_2_H
