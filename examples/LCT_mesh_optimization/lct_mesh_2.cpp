@@ -28,6 +28,7 @@ static void usage(std::ostream& os)
   os << "usage: lct_mesh_2 [options]\n"
         "  domain:  --box XMIN,XMAX,YMIN,YMAX | --domain FILE.mesh (boundary = its Edges, holes allowed)\n"
         "           | --initial FILE.mesh (start from this triangulation)\n"
+        "           | --evaluate FILE.mesh (only report the quality of this mesh under the metric)\n"
         "  metric:  --metric NAME (ex1 ex2a ex2b ex3 ex4 uniform) [--metric-scale S]\n"
         "           | --metric-sol F.sol --metric-mesh F.mesh [--metric-scale S]\n"
         "  --no-refine             pure relaxation, vertex count kept\n"
@@ -37,6 +38,7 @@ static void usage(std::ostream& os)
         "  --quality-guard Q       smallest xi a move may create (default 0.5, 0 = plain energy descent)\n"
         "  --iterations K          maximum outer iterations\n"
         "  --time-limit S          seconds\n"
+        "  --convergence C         relaxation stops when the largest metric moves average below C (default 0.02)\n"
         "  -o OUT.mesh  --svg OUT.svg  --png OUT.png  --vtu OUT.vtu  --report OUT.json\n"
         "  --quiet                 no progress output\n"
         "With no argument: Example I (--metric ex1 --metric-scale 5.9 on [-5.5,5.5]^2), writing\n"
@@ -122,9 +124,9 @@ int main(int argc, char** argv)
   const bool defaults = args.empty();
   std::string metric_name = "ex1", sol_file, sol_mesh, domain_file, initial_file, out_mesh, svg, png, vtu, report;
   double scale = 1.;
-  bool scale_given = false, refine = true, quiet = false, have_box = false;
+  bool scale_given = false, refine = true, quiet = false, have_box = false, evaluate_only = false;
   std::size_t vertices = 0;
-  double L = 1., beta = 1.5, guard = 0.5, time_limit = 0.;
+  double L = 1., beta = 1.5, guard = 0.5, time_limit = 0., convergence = 0.02;
   int iterations = 0;
   std::vector<double> box;
   try {
@@ -138,6 +140,7 @@ int main(int argc, char** argv)
       else if(a == "--box") { box = parse_list(value(), 4, a); have_box = true; }
       else if(a == "--domain") domain_file = value();
       else if(a == "--initial") initial_file = value();
+      else if(a == "--evaluate") { initial_file = value(); evaluate_only = true; }
       else if(a == "--metric") metric_name = value();
       else if(a == "--metric-scale") { scale = parse_double(value(), a); scale_given = true; }
       else if(a == "--metric-sol") sol_file = value();
@@ -157,6 +160,7 @@ int main(int argc, char** argv)
         iterations = int(v);
       }
       else if(a == "--time-limit") time_limit = parse_double(value(), a);
+      else if(a == "--convergence") convergence = parse_double(value(), a);
       else if(a == "-o") out_mesh = value();
       else if(a == "--svg") svg = value();
       else if(a == "--png") png = value();
@@ -194,7 +198,7 @@ int main(int argc, char** argv)
     std::vector<std::array<int, 3>> tris;
     auto np = lct::target_edge_length(L).edge_length_ratio(beta).relaxation_only(!refine).quality_guard(guard)
                 .maximum_running_time(time_limit).number_of_iterations(std::size_t(iterations))
-                .number_of_vertices(vertices).visitor(Progress{quiet});
+                .number_of_vertices(vertices).convergence(convergence).visitor(Progress{quiet});
     const auto t0 = std::chrono::steady_clock::now();
     CGAL::Mesh_optimization_return_code rc;
     if(!initial_file.empty()) {
@@ -208,6 +212,15 @@ int main(int argc, char** argv)
       if(!quiet) std::cerr << "lct_mesh_2: relaxing " << initial_file << " (" << pts.size() << " vertices, "
                            << tris.size() << " triangles)" << (refine ? "" : ", vertex count kept") << "\n";
       try {
+        if(evaluate_only) {
+          // quality of the given mesh as it is (for comparisons with other meshers)
+          for(const auto& t : tris)
+            for(int k = 0; k < 3; ++k)
+              if(t[k] < 0 || t[k] >= int(pts.size())) throw Invalid_input_error("triangle vertex index out of range");
+          for(auto& t : tris)
+            if(CGAL::LCT::internal::signed_volume<2>({{pts[t[0]], pts[t[1]], pts[t[2]]}}) < 0) std::swap(t[1], t[2]);
+          rc = CGAL::MESH_OPTIMIZATION_UNKNOWN_ERROR;
+        } else
         rc = CGAL::LCT::optimize_triangle_mesh_2(pts, tris, cons, metric, np, m.corners);
       } catch(const CGAL::LCT::File_format_error&) { throw; }
       catch(const Invalid_input_error& e) { throw Invalid_input_error(initial_file + ": " + e.what()); }
@@ -236,6 +249,21 @@ int main(int argc, char** argv)
               << "  r6 " << q.r6 << ", E_LCT " << q.lct_energy;
     if(q.has_odt_error) std::cerr << ", ODT error " << q.odt_error << ", E_max " << q.odt_error_max;
     std::cerr << "\n";
+    if(!tris.empty()) {
+      // where the worst elements sit
+      std::vector<std::size_t> order(tris.size());
+      for(std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+      const std::size_t nw = std::min<std::size_t>(5, order.size());
+      std::partial_sort(order.begin(), order.begin() + nw, order.end(),
+                        [&](std::size_t x, std::size_t y) { return q.triangle_xi[x] < q.triangle_xi[y]; });
+      std::cerr << "  worst triangles (xi, theta, centroid):";
+      for(std::size_t k = 0; k < nw; ++k) {
+        const auto& t = tris[order[k]];
+        const P2 c = (pts[t[0]] + pts[t[1]] + pts[t[2]]) / 3.;
+        std::cerr << " [" << q.triangle_xi[order[k]] << ", " << q.triangle_theta[order[k]] << ", (" << c[0] << ", " << c[1] << ")]";
+      }
+      std::cerr << "\n";
+    }
     if(!report.empty()) {
       std::ofstream os(report);
       if(!os) throw CGAL::LCT::File_format_error(report, 0, "cannot open for writing");

@@ -57,6 +57,7 @@ Optimizer_options options_from_np(const NP& np)
   o.refine = !choose_parameter(get_parameter(np, lnp::relaxation_only), false);
   o.quality_guard = choose_parameter(get_parameter(np, lnp::quality_guard), 0.5);
   o.flip_area_floor = choose_parameter(get_parameter(np, lnp::flip_area_floor), 1e-8);
+  o.valence_tolerance = choose_parameter(get_parameter(np, lnp::valence_flip_tolerance), 1.0);
   if(!(o.time_limit >= 0)) throw Invalid_input_error("time_limit must be >= 0");
   if(o.max_iterations < 0) throw Invalid_input_error("max_iteration_number must be >= 0");
   if(!(o.target_edge_length > 0)) throw Invalid_input_error("target_edge_length must be positive");
@@ -255,6 +256,13 @@ mesh_polygon_2(const std::vector<std::vector<Eigen::Vector2d>>& loops, const Met
     \cgalParamNBegin{quality_guard} \cgalParamDescription{a move, flip or collapse may not lower the smallest metric
       quality \f$ \xi \f$ of the affected triangles below min(current, this bound); 0 = the paper's plain energy descent}
       \cgalParamType{double} \cgalParamDefault{0.5} \cgalParamNEnd
+    \cgalParamNBegin{valence_flip_tolerance} \cgalParamDescription{once per outer iteration, flips that make
+      valences more regular (6 inside, 4 on the border) are done when they raise the energy of the two triangles by at
+      most this fraction (and pass the quality guard); negative = the paper's energy flips only}
+      \cgalParamType{double} \cgalParamDefault{1.0} \cgalParamNEnd
+    \cgalParamNBegin{number_of_vertices} \cgalParamDescription{if non-zero, the metric is scaled so that the mesh
+      gets about this many vertices (within a few percent); not with `relaxation_only`}
+      \cgalParamType{std::size_t} \cgalParamDefault{0} \cgalParamNEnd
     \cgalParamNBegin{visitor} \cgalParamDescription{progress hook, see `CGAL::LCT::Null_visitor`}
       \cgalParamType{a class with `after_iteration(const Iteration_info&)`} \cgalParamDefault{`CGAL::LCT::Null_visitor`} \cgalParamNEnd
   \cgalNamedParamsEnd

@@ -56,6 +56,8 @@ struct Optimizer_options
   double quality_guard = 0.5;      // see above; 0 disables the guard
   double flip_area_floor = 1e-8;   // relative to the bounding-box area
   int max_inner_iterations = 100;  // relaxation+flip sweeps per outer iteration (final phase)
+  bool valence_aware_flips = false; // energy flips may not make valences less regular
+  double valence_tolerance = 1.0;  // valence flips may raise the pair energy by this fraction; < 0 disables
   std::function<void(const Iteration_info&)> visitor;
 };
 
@@ -224,7 +226,10 @@ public:
 
   // ------------------------------------------------------------------ flips
   /// energy-decreasing flip test of the edge opposite v[t][i]
-  bool flip_improves(int t, int i) const
+  bool flip_improves(int t, int i) const { return flip_acceptable(t, i, -1e-12); }
+
+  /// flip test: new triangles valid, E_new < (1 + tol) E_old, quality guard
+  bool flip_acceptable(int t, int i, double tol) const
   {
     const Triangle_mesh_2& m = m_mesh;
     const int t2 = m.n[t][i];
@@ -240,7 +245,7 @@ public:
     const Simplex_points<2> Q1 = m.triangle_points(t), Q2 = m.triangle_points(t2);
     const double e_old = simplex_energy<2>(Q1, H0) + simplex_energy<2>(Q2, H3);
     const double e_new = simplex_energy<2>(P1, H1) + simplex_energy<2>(P2, H2);
-    if(!(e_new < e_old * (1. - 1e-12))) return false;
+    if(!(e_new < e_old * (1. + tol))) return false;
     if(m_opt.quality_guard > 0) {
       const double q_old = std::min(triangle_quality(Q1, H0), triangle_quality(Q2, H3));
       const double q_new = std::min(triangle_quality(P1, H1), triangle_quality(P2, H2));
@@ -253,11 +258,13 @@ public:
   std::size_t flip_pass()
   {
     Triangle_mesh_2& m = m_mesh;
+    const bool valence_aware = m_opt.valence_aware_flips;
+    if(valence_aware) compute_valences();
     std::vector<std::pair<int, int>> stack;
     for(int t = 0; t < int(m.v.size()); ++t)
       if(m.alive[t])
         for(int i = 0; i < 3; ++i)
-          if(m.n[t][i] > t && m.eseg[t][i] < 0) stack.emplace_back(t, m.v[t][next3(i)] * 0 + i);
+          if(m.n[t][i] > t && m.eseg[t][i] < 0) stack.emplace_back(t, i);
     std::size_t nf = 0;
     const std::size_t cap = 50 * m.number_of_triangles() + 1000;
     while(!stack.empty() && nf < cap) {
@@ -265,15 +272,84 @@ public:
       stack.pop_back();
       if(!m.alive[t] || m.n[t][i] < 0 || m.eseg[t][i] >= 0) continue;
       if(!flip_improves(t, i)) continue;
-      if(!m.flip_is_topologically_valid(t, i)) continue;
       const int t2 = m.n[t][i];
+      int va = -1, vb = -1, vc = -1, vd = -1;
+      if(valence_aware) {
+        const int i2 = m.neighbor_index(t2, t);
+        va = m.v[t][i]; vb = m.v[t][next3(i)]; vc = m.v[t][prev3(i)]; vd = m.v[t2][i2];
+        const int before = valence_cost(va, m_valence[va]) + valence_cost(vd, m_valence[vd]) +
+                           valence_cost(vb, m_valence[vb]) + valence_cost(vc, m_valence[vc]);
+        const int after = valence_cost(va, m_valence[va] + 1) + valence_cost(vd, m_valence[vd] + 1) +
+                          valence_cost(vb, m_valence[vb] - 1) + valence_cost(vc, m_valence[vc] - 1);
+        if(after > before) continue;
+      }
+      if(!m.flip_is_topologically_valid(t, i)) continue;
       m.flip(t, i);
+      if(valence_aware) { m_valence[va]++; m_valence[vd]++; m_valence[vb]--; m_valence[vc]--; }
       ++nf;
       for(int k = 0; k < 3; ++k) {
         if(m.n[t][k] >= 0 && m.n[t][k] != t2 && m.eseg[t][k] < 0) stack.emplace_back(t, k);
         if(m.n[t2][k] >= 0 && m.n[t2][k] != t && m.eseg[t2][k] < 0) stack.emplace_back(t2, k);
       }
       for(int k = 0; k < 3; ++k) { wake_vertex(m.v[t][k]); wake_vertex(m.v[t2][k]); }
+    }
+    m_stats.flips += nf;
+    return nf;
+  }
+
+  // ------------------------------------------------------------------ valence flips
+  void compute_valences()
+  {
+    Triangle_mesh_2& m = m_mesh;
+    m_valence.assign(m.point.size(), 0);
+    for(int t = 0; t < int(m.v.size()); ++t)
+      if(m.alive[t])
+        for(int i = 0; i < 3; ++i) {
+          // count each edge once: interior edges from the smaller-index triangle, boundary edges always
+          if(m.n[t][i] >= 0 && m.n[t][i] < t) continue;
+          m_valence[m.v[t][next3(i)]]++;
+          m_valence[m.v[t][prev3(i)]]++;
+        }
+  }
+  int valence_target(int a) const
+  {
+    return m_mesh.kind[a] == FREE_VERTEX ? 6 : (m_mesh.kind[a] == SEGMENT_VERTEX ? 4 : -1);
+  }
+  int valence_cost(int a, int val) const
+  {
+    const int tg = valence_target(a);
+    return tg < 0 ? 0 : (val - tg) * (val - tg);
+  }
+
+  /// flips that make the valences more regular (target 6 inside, 4 on the boundary) at a bounded
+  /// energy cost: E_new <= (1 + valence_tolerance) E_old, with the quality guard
+  std::size_t valence_flip_pass()
+  {
+    Triangle_mesh_2& m = m_mesh;
+    if(m_opt.valence_tolerance < 0) return 0;
+    compute_valences();
+    std::size_t nf = 0;
+    for(int t = 0; t < int(m.v.size()); ++t) {
+      if(!m.alive[t]) continue;
+      for(int i = 0; i < 3; ++i) {
+        const int t2 = m.n[t][i];
+        if(t2 < 0 || m.eseg[t][i] >= 0) continue;
+        const int i2 = m.neighbor_index(t2, t);
+        const int a = m.v[t][i], b = m.v[t][next3(i)], c = m.v[t][prev3(i)], d = m.v[t2][i2];
+        const int before = valence_cost(a, m_valence[a]) + valence_cost(d, m_valence[d]) +
+                           valence_cost(b, m_valence[b]) + valence_cost(c, m_valence[c]);
+        const int after = valence_cost(a, m_valence[a] + 1) + valence_cost(d, m_valence[d] + 1) +
+                          valence_cost(b, m_valence[b] - 1) + valence_cost(c, m_valence[c] - 1);
+        if(after >= before) continue;
+        if(m_valence[b] <= 3 || m_valence[c] <= 3) continue;
+        if(!flip_acceptable(t, i, m_opt.valence_tolerance)) continue;
+        if(!m.flip_is_topologically_valid(t, i)) continue;
+        m.flip(t, i);
+        m_valence[a]++; m_valence[d]++; m_valence[b]--; m_valence[c]--;
+        for(int k = 0; k < 3; ++k) { wake_vertex(m.v[t][k]); wake_vertex(m.v[t2][k]); }
+        ++nf;
+        break; // t changed
+      }
     }
     m_stats.flips += nf;
     return nf;
@@ -432,6 +508,7 @@ public:
         ns = split_pass();
         nc = collapse_pass();
       }
+      valence_flip_pass();
       const bool topo_changed = ns + nc > 0;
       // relax + flip; while the regularisation still changes a lot, a few sweeps are enough
       const int inner = (topo_changed && ns + nc > m_mesh.number_of_vertices() / 50)
@@ -479,6 +556,7 @@ private:
   Optimizer_options m_opt;
   double m_bbox_area = 1., m_area_floor = 0.;
   std::vector<double> m_last_move, m_moves;
+  std::vector<int> m_valence;
   std::vector<int> m_order, m_star, m_star2, m_nbrs, m_nbrs2, m_b, m_c;
   Optimizer_statistics m_stats;
   Real_timer m_timer;
