@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Installs the build and test dependencies from Debian 12's packages (run as root or with sudo).
+set -euo pipefail
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends \
+  g++ cmake make libcgal-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev \
+  libgtest-dev libtet1.5-dev libtbb-dev librsvg2-bin >/dev/null
+echo "dependencies installed"
