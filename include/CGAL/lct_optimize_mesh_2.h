@@ -58,6 +58,9 @@ Optimizer_options options_from_np(const NP& np)
   o.quality_guard = choose_parameter(get_parameter(np, lnp::quality_guard), 0.5);
   o.flip_area_floor = choose_parameter(get_parameter(np, lnp::flip_area_floor), 1e-8);
   o.valence_tolerance = choose_parameter(get_parameter(np, lnp::valence_flip_tolerance), 1.0);
+  o.worst_element_target = choose_parameter(get_parameter(np, lnp::min_quality_target), 0.7);
+  if(!(o.worst_element_target >= 0 && o.worst_element_target < 1))
+    throw Invalid_input_error("min_quality_target must be in [0, 1)");
   if(!(o.time_limit >= 0)) throw Invalid_input_error("time_limit must be >= 0");
   if(o.max_iterations < 0) throw Invalid_input_error("max_iteration_number must be >= 0");
   if(!(o.target_edge_length > 0)) throw Invalid_input_error("target_edge_length must be positive");
@@ -260,6 +263,10 @@ mesh_polygon_2(const std::vector<std::vector<Eigen::Vector2d>>& loops, const Met
       valences more regular (6 inside, 4 on the border) are done when they raise the energy of the two triangles by at
       most this fraction (and pass the quality guard); negative = the paper's energy flips only}
       \cgalParamType{double} \cgalParamDefault{1.0} \cgalParamNEnd
+    \cgalParamNBegin{min_quality_target} \cgalParamDescription{final worst-element pass: triangles whose xi is
+      below it get quality-raising flips and vertex moves that maximise the smallest xi of the star (the 2D
+      counterpart of the paper's sliver elimination); 0 disables it}
+      \cgalParamType{double} \cgalParamDefault{0.7} \cgalParamNEnd
     \cgalParamNBegin{number_of_vertices} \cgalParamDescription{if non-zero, the metric is scaled so that the mesh
       gets about this many vertices (within a few percent); not with `relaxation_only`}
       \cgalParamType{std::size_t} \cgalParamDefault{0} \cgalParamNEnd

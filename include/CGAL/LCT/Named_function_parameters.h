@@ -19,7 +19,8 @@
   X(quality_guard_t,      quality_guard,      quality_guard)                             \
   X(flip_area_floor_t,    flip_area_floor,    flip_area_floor)                           \
   X(number_of_vertices_t, number_of_vertices, number_of_vertices)                        \
-  X(valence_flip_tolerance_t, valence_flip_tolerance, valence_flip_tolerance)
+  X(valence_flip_tolerance_t, valence_flip_tolerance, valence_flip_tolerance)           \
+  X(min_quality_target_t, min_quality_target, min_quality_target)
 #if CGAL_VERSION_NR < CGAL_VERSION_NUMBER(6,0,0)   // CGAL 6 defines these, same tag names
 #  define CGAL_LCT_MESH_3_NP(X) X(convergence_ratio_t, convergence_ratio, convergence) \
      X(vertex_freeze_bound_t, vertex_freeze_bound, freeze_bound) X(freeze_t, freeze, do_freeze)

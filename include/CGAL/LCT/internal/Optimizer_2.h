@@ -10,7 +10,12 @@
 // (energy-decreasing flips until none applies), edge-length regularisation (metric split and
 // collapse, beta = 1.5), and the alternating outer loop.
 //
-// Departure from the paper (documented in the manual): a quality guard. A vertex move, flip or
+// Departures from the paper (documented in the manual):
+// - valence-regularising flips once per outer iteration (valence_tolerance);
+// - a final worst-element pass (the 2D counterpart of the paper's sliver elimination): triangles
+//   with xi below worst_element_target get quality-raising flips and vertex moves maximising the
+//   smallest xi of the star (not an energy descent);
+// - a quality guard. A vertex move, flip or
 // collapse is rejected when it lowers the smallest metric quality xi of the affected triangles
 // below min(its current value, quality_guard). Pure energy minimisation otherwise collapses
 // triangles along under-resolved fronts (Example II), which are genuine energy minima.
@@ -56,6 +61,7 @@ struct Optimizer_options
   double quality_guard = 0.5;      // see above; 0 disables the guard
   double flip_area_floor = 1e-8;   // relative to the bounding-box area
   int max_inner_iterations = 100;  // relaxation+flip sweeps per outer iteration (final phase)
+  double worst_element_target = 0.7; // post-pass on triangles with xi below it; 0 disables
   bool valence_aware_flips = false; // energy flips may not make valences less regular
   double valence_tolerance = 1.0;  // valence flips may raise the pair energy by this fraction; < 0 disables
   std::function<void(const Iteration_info&)> visitor;
@@ -355,6 +361,98 @@ public:
     return nf;
   }
 
+  // ------------------------------------------------------------------ worst-element post-pass
+  // (the 2D counterpart of the paper's sliver elimination, Section 3.4: run once at the end; it
+  // maximises the smallest quality locally and is not an energy descent)
+  double star_min_quality(int a, const V2& p, const M2& Mp) const
+  {
+    const Triangle_mesh_2& m = m_mesh;
+    double q = 1.;
+    for(int t : m_star) {
+      const int i = m.index_in(t, a);
+      const int b = m.v[t][next3(i)], c = m.v[t][prev3(i)];
+      const Simplex_points<2> P = {{p, m.point[b], m.point[c]}};
+      if(!(signed_volume<2>(P) > m_area_floor)) return -1.;
+      q = std::min(q, triangle_quality(P, (Mp + m.tensor[b] + m.tensor[c]) / 3.));
+    }
+    return q;
+  }
+
+  bool improve_vertex_quality(int a)
+  {
+    Triangle_mesh_2& m = m_mesh;
+    if(m.kind[a] == CORNER_VERTEX) return false;
+    m.star(a, m_star);
+    const V2 p0 = m.point[a];
+    double best = star_min_quality(a, p0, m.tensor[a]);
+    V2 best_p = p0;
+    M2 best_M = m.tensor[a];
+    double h = 0.;
+    for(int t : m_star) h += std::sqrt(std::abs(m.area(t)));
+    h /= double(std::max<std::size_t>(1, m_star.size()));
+    bool improved = false;
+    for(double step : {0.3, 0.1, 0.03, 0.01}) {
+      for(int k = 0; k < 8; ++k) {
+        V2 d(std::cos(k * M_PI / 4), std::sin(k * M_PI / 4));
+        V2 p = best_p + step * h * d;
+        if(m.kind[a] == SEGMENT_VERTEX) {
+          if(k >= 2) break;
+          const Segment_2& sg = m.segments[m.seg[a]];
+          const V2 u = (sg.b - sg.a).normalized();
+          p = m.segments[m.seg[a]].project(best_p + (k == 0 ? 1. : -1.) * step * h * u);
+        }
+        const M2 Mp = m_metric(p);
+        if(!is_spd<2>(Mp)) continue;
+        const double q = star_min_quality(a, p, Mp);
+        if(q > best + 1e-9) { best = q; best_p = p; best_M = Mp; improved = true; }
+      }
+    }
+    if(improved) { m.point[a] = best_p; m.tensor[a] = best_M; }
+    return improved;
+  }
+
+  /// flips raising the smaller quality of the two triangles
+  bool quality_flip(int t, int i)
+  {
+    Triangle_mesh_2& m = m_mesh;
+    const int t2 = m.n[t][i];
+    if(t2 < 0 || m.eseg[t][i] >= 0) return false;
+    const int i2 = m.neighbor_index(t2, t);
+    const int a = m.v[t][i], b = m.v[t][next3(i)], c = m.v[t][prev3(i)], d = m.v[t2][i2];
+    const Simplex_points<2> P1 = {{m.point[a], m.point[b], m.point[d]}};
+    const Simplex_points<2> P2 = {{m.point[d], m.point[c], m.point[a]}};
+    if(!(signed_volume<2>(P1) > m_area_floor) || !(signed_volume<2>(P2) > m_area_floor)) return false;
+    const double q_old = std::min(quality(t), quality(t2));
+    const double q_new = std::min(triangle_quality(P1, (m.tensor[a] + m.tensor[b] + m.tensor[d]) / 3.),
+                                  triangle_quality(P2, (m.tensor[d] + m.tensor[c] + m.tensor[a]) / 3.));
+    if(!(q_new > q_old + 1e-9)) return false;
+    if(!m.flip_is_topologically_valid(t, i)) return false;
+    m.flip(t, i);
+    return true;
+  }
+
+  std::size_t worst_element_pass(double q_target, int rounds = 4)
+  {
+    Triangle_mesh_2& m = m_mesh;
+    std::size_t changes = 0;
+    for(int r = 0; r < rounds; ++r) {
+      std::vector<int> bad;
+      for(int t = 0; t < int(m.v.size()); ++t)
+        if(m.alive[t] && quality(t) < q_target) bad.push_back(t);
+      if(bad.empty()) break;
+      std::size_t c0 = changes;
+      for(int t : bad) {
+        if(!m.alive[t] || quality(t) >= q_target) continue;
+        bool done = false;
+        for(int i = 0; i < 3 && !done; ++i) done = quality_flip(t, i);
+        if(done) { ++changes; continue; }
+        for(int k = 0; k < 3; ++k) if(improve_vertex_quality(m.v[t][k])) ++changes;
+      }
+      if(changes == c0) break;
+    }
+    return changes;
+  }
+
   // ------------------------------------------------------------------ regularisation
   /// find a triangle t and index i such that the edge opposite v[t][i] is (a, b)
   bool find_edge(int a, int b, int& t_out, int& i_out)
@@ -544,6 +642,7 @@ public:
       }
     }
     (void)converged;
+    if(m_opt.worst_element_target > 0 && !time_is_up()) worst_element_pass(m_opt.worst_element_target);
     m_stats.seconds = m_timer.time();
     return rc;
   }
