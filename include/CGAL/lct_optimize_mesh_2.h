@@ -120,7 +120,8 @@ double estimate_vertex_count(const Triangle_mesh_2& mesh, const MetricField& met
 }
 
 /// Runs the optimizer; with a vertex target, the metric is scaled by s (vertex count ~ s in 2D),
-/// starting from the integral estimate and corrected from the measured count until within 2%.
+/// starting from the integral estimate and corrected from the measured count until within 4%
+/// (at most three runs; the closest result is kept).
 template <typename MetricField>
 Mesh_optimization_return_code run_optimizer(Triangle_mesh_2& mesh, const MetricField& metric,
                                             const Optimizer_options& o, std::size_t target_vertices,
@@ -140,20 +141,32 @@ Mesh_optimization_return_code run_optimizer(Triangle_mesh_2& mesh, const MetricF
   Mesh_optimization_return_code rc = MESH_OPTIMIZATION_UNKNOWN_ERROR;
   Real_timer timer;
   timer.start();
-  for(int attempt = 0; attempt < 5; ++attempt) {
+  // the regularisation window [L/beta, beta L] has hysteresis: continuing from a mesh with a
+  // corrected scale barely changes the count, so each correction restarts from the initial mesh
+  const Triangle_mesh_2 initial = mesh;
+  Triangle_mesh_2 best;
+  double best_err = std::numeric_limits<double>::max();
+  for(int attempt = 0; attempt < 3; ++attempt) {
     Optimizer_options oa = o;
     if(o.time_limit > 0) {
       oa.time_limit = o.time_limit - timer.time();
       if(oa.time_limit <= 0) { rc = TIME_LIMIT_REACHED; break; }
     }
+    if(attempt > 0) mesh = initial;
     Optimizer_2<Scaled_metric_field<MetricField>> opt(mesh, scaled, oa);
-    rc = opt.run();
-    if(stats) *stats = opt.statistics();
+    const Mesh_optimization_return_code rca = opt.run();
     const double nv = double(mesh.number_of_vertices());
     const double err = (nv - double(target_vertices)) / double(target_vertices);
-    if(std::abs(err) <= 0.02 || rc == TIME_LIMIT_REACHED) break;
+    if(std::abs(err) < best_err) {
+      best_err = std::abs(err);
+      best = mesh;
+      rc = rca;
+      if(stats) *stats = opt.statistics();
+    }
+    if(std::abs(err) <= 0.04 || rca == TIME_LIMIT_REACHED) break;
     scaled.set_scale(scaled.scale() * double(target_vertices) / nv);
   }
+  mesh = best;
   return rc;
 }
 

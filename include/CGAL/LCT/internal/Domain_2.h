@@ -70,7 +70,6 @@ inline void validate_polygon_domain(const std::vector<Polygon_loop_2>& loops)
     }
     total += std::abs(loop_area(l));
   }
-  if(!(total > 0)) throw Invalid_input_error("zero-area domain");
   // bounding-box filtered all-pairs intersection test
   std::vector<std::size_t> order(segs.size());
   for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -101,6 +100,7 @@ inline void validate_polygon_domain(const std::vector<Polygon_loop_2>& loops)
                                   " of loop " + std::to_string(B.loop));
     }
   }
+  if(!(total > 0)) throw Invalid_input_error("zero-area domain");
 }
 
 /// Split every boundary segment into pieces of metric length about `target` (at least one piece).
@@ -162,9 +162,7 @@ void build_mesh_from_polygon(const std::vector<Polygon_loop_2>& loops, const Met
   for(const auto& loop : pieces) {
     std::vector<CDT::Vertex_handle> vh;
     for(const auto& pc : loop) {
-      auto h = cdt.insert(K::Point_2(pc.first[0], pc.first[1]));
-      if(h->info() == 0 && h->point() == K::Point_2(pc.first[0], pc.first[1]) && h->info() == 0) {}
-      vh.push_back(h);
+      vh.push_back(cdt.insert(K::Point_2(pc.first[0], pc.first[1])));
     }
     for(std::size_t i = 0; i < vh.size(); ++i) {
       auto a = vh[i], b = vh[(i + 1) % vh.size()];
@@ -174,13 +172,6 @@ void build_mesh_from_polygon(const std::vector<Polygon_loop_2>& loops, const Met
   for(auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) v->info() = next_id++;
   if(cdt.number_of_vertices() != [&] { std::size_t n = 0; for(auto& l : pieces) n += l.size(); return n; }())
     throw Invalid_input_error("boundary loops touch each other (a vertex is shared or lies on another loop)");
-  // segment index of every boundary piece
-  for(const auto& loop : pieces)
-    for(std::size_t i = 0; i < loop.size(); ++i) {
-      CDT::Vertex_handle a, b;
-      // locate by exact point equality
-      (void)a; (void)b;
-    }
   std::map<std::pair<double, double>, int> id_of;
   for(auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
     id_of[{v->point().x(), v->point().y()}] = v->info();
