@@ -254,7 +254,7 @@ mesh_polygon_2(const std::vector<std::vector<Eigen::Vector2d>>& loops, const Met
   \tparam MetricField a model of `MetricField` with dimension 2
 
   \cgalNamedParamsBegin
-    \cgalParamNBegin{time_limit} \cgalParamDescription{CPU time limit in seconds, 0 = none}
+    \cgalParamNBegin{time_limit} \cgalParamDescription{wall-clock time limit in seconds (`Real_timer`), 0 = none}
       \cgalParamType{double} \cgalParamDefault{0} \cgalParamNEnd
     \cgalParamNBegin{max_iteration_number} \cgalParamDescription{maximum number of outer iterations, 0 = up to 1000}
       \cgalParamType{std::size_t} \cgalParamDefault{0} \cgalParamNEnd
@@ -262,7 +262,10 @@ mesh_polygon_2(const std::vector<std::vector<Eigen::Vector2d>>& loops, const Met
       in metric length, is below it} \cgalParamType{double} \cgalParamDefault{0.02} \cgalParamNEnd
     \cgalParamNBegin{freeze_bound} \cgalParamDescription{a vertex whose metric move is below it is frozen until a neighbour changes}
       \cgalParamType{double} \cgalParamDefault{0.01} \cgalParamNEnd
-    \cgalParamNBegin{do_freeze} \cgalParamType{bool} \cgalParamDefault{true} \cgalParamNEnd
+    \cgalParamNBegin{do_freeze} \cgalParamDescription{whether vertices freeze (see `freeze_bound`)}
+      \cgalParamType{bool} \cgalParamDefault{true} \cgalParamNEnd
+    \cgalParamNBegin{flip_area_floor} \cgalParamDescription{a flip or collapse is rejected when a new triangle's area is
+      below this fraction of the bounding-box area} \cgalParamType{double} \cgalParamDefault{1e-8} \cgalParamNEnd
     \cgalParamNBegin{target_edge_length} \cgalParamDescription{target metric edge length \f$ L \f$}
       \cgalParamType{double} \cgalParamDefault{1} \cgalParamNEnd
     \cgalParamNBegin{edge_length_ratio} \cgalParamDescription{\f$ \beta \f$: split above \f$ \beta L \f$, collapse below \f$ L/\beta \f$}

@@ -7,8 +7,7 @@
 // every chain member from CGAL's X-macro file plus ours, so CGAL's and our names mix in any order:
 //   namespace lct = CGAL::LCT::parameters;
 //   lct::edge_length_ratio(1.5).time_limit(10).number_of_iterations(20)
-// (This file has no include guard on purpose: the X-macro file it includes has none either; it is
-// guarded by CGAL_LCT_NAMED_FUNCTION_PARAMETERS_H below.)
+// (CGAL's X-macro file included twice below has no include guard; this file has one.)
 #ifndef CGAL_LCT_NAMED_FUNCTION_PARAMETERS_H
 #define CGAL_LCT_NAMED_FUNCTION_PARAMETERS_H
 #include <CGAL/Named_function_parameters.h>

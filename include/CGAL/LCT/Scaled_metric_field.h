@@ -17,7 +17,7 @@ namespace LCT {
   \ingroup PkgLCTClasses
   The metric \f$ s\,M(x) \f$ of another field \f$ M \f$: edge lengths scale by \f$ \sqrt{s} \f$ and the
   number of vertices of a unit mesh by \f$ s^{d/2} \f$. Model of `MetricField`.
-  See `scale_for_vertex_count()` to aim at a number of vertices.
+  To aim at a number of vertices, use the named parameter `number_of_vertices` of the entry points.
 */
 template <typename MetricField>
 class Scaled_metric_field
