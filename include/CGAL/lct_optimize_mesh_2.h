@@ -55,7 +55,7 @@ Optimizer_options options_from_np(const NP& np)
   o.target_edge_length = choose_parameter(get_parameter(np, lnp::target_edge_length), 1.);
   o.edge_length_ratio = choose_parameter(get_parameter(np, lnp::edge_length_ratio), 1.5);
   o.refine = !choose_parameter(get_parameter(np, lnp::relaxation_only), false);
-  o.quality_guard = choose_parameter(get_parameter(np, lnp::quality_guard), 0.5);
+  o.quality_guard = choose_parameter(get_parameter(np, lnp::quality_guard), 0.3);
   o.flip_area_floor = choose_parameter(get_parameter(np, lnp::flip_area_floor), 1e-8);
   o.valence_tolerance = choose_parameter(get_parameter(np, lnp::valence_flip_tolerance), 1.0);
   o.worst_element_target = choose_parameter(get_parameter(np, lnp::min_quality_target), 0.7);
@@ -274,7 +274,7 @@ mesh_polygon_2(const std::vector<std::vector<Eigen::Vector2d>>& loops, const Met
       \cgalParamType{bool} \cgalParamDefault{false} \cgalParamNEnd
     \cgalParamNBegin{quality_guard} \cgalParamDescription{a move, flip or collapse may not lower the smallest metric
       quality \f$ \xi \f$ of the affected triangles below min(current, this bound); 0 = the paper's plain energy descent}
-      \cgalParamType{double} \cgalParamDefault{0.5} \cgalParamNEnd
+      \cgalParamType{double} \cgalParamDefault{0.3} \cgalParamNEnd
     \cgalParamNBegin{valence_flip_tolerance} \cgalParamDescription{once per outer iteration, flips that make
       valences more regular (6 inside, 4 on the border) are done when they raise the energy of the two triangles by at
       most this fraction (and pass the quality guard); negative = the paper's energy flips only}

@@ -58,7 +58,7 @@ struct Optimizer_options
   double target_edge_length = 1.;  // L
   double edge_length_ratio = 1.5;  // beta
   bool refine = true;              // false: pure relaxation, vertex count kept
-  double quality_guard = 0.5;      // see above; 0 disables the guard
+  double quality_guard = 0.3;      // see above; 0 disables the guard
   double flip_area_floor = 1e-8;   // relative to the bounding-box area
   int max_inner_iterations = 100;  // relaxation+flip sweeps per outer iteration (final phase)
   double worst_element_target = 0.7; // post-pass on triangles with xi below it; 0 disables
