@@ -22,6 +22,7 @@
 
 #include <CGAL/LCT/internal/core.h>
 #include <CGAL/LCT/internal/line_search.h>
+#include <CGAL/LCT/internal/vertex_relaxation.h>
 #include <CGAL/LCT/internal/Triangle_mesh_2.h>
 #include <CGAL/LCT/internal/metric_tensors.h>
 #include <CGAL/Mesh_optimization_return_code.h>
@@ -122,70 +123,39 @@ public:
   }
 
   // ------------------------------------------------------------------ vertex relaxation
-  /// One Newton update with line search of vertex a. Returns the metric length of the move.
+  /// One Newton update with line search of vertex a (the generic core update of
+  /// vertex_relaxation.h on the vertex's star). Returns the metric length of the move.
   double relax_vertex(int a)
   {
     Triangle_mesh_2& m = m_mesh;
     if(m.kind[a] == CORNER_VERTEX) return 0.;
     m.star(a, m_star);
-    const std::size_t ns = m_star.size();
-    if(ns == 0) return 0.;
-    m_b.resize(ns); m_c.resize(ns);
-    const V2 p0 = m.point[a];
-    const M2 Ma = m.tensor[a];
-    V2 g = V2::Zero();
-    M2 h = M2::Zero();
-    double e0 = 0., q0 = 1.;
-    for(std::size_t k = 0; k < ns; ++k) {
+    if(m_star.empty()) return 0.;
+    m_star_simplices.resize(m_star.size());
+    for(std::size_t k = 0; k < m_star.size(); ++k) {
       const int t = m_star[k];
       const int i = m.index_in(t, a);
-      m_b[k] = m.v[t][next3(i)]; m_c[k] = m.v[t][prev3(i)];
-      const Simplex_points<2> P = {{p0, m.point[m_b[k]], m.point[m_c[k]]}};
-      const M2 H = (Ma + m.tensor[m_b[k]] + m.tensor[m_c[k]]) / 3.;
-      e0 += simplex_energy<2>(P, H);
-      simplex_vertex_derivatives<2>(P, H, 0, g, h);
-      if(m_opt.quality_guard > 0) q0 = std::min(q0, triangle_quality(P, H));
+      const int b = m.v[t][next3(i)], c = m.v[t][prev3(i)];
+      m_star_simplices[k].q = {{m.point[b], m.point[c]}};
+      m_star_simplices[k].tensor_sum = m.tensor[b] + m.tensor[c];
     }
-    V2 step;
+    auto quality = [](const Simplex_points<2>& P, const M2& H) { return triangle_quality(P, H); };
+    ++m_stats.vertex_updates;
+    Vertex_update<2> u;
     if(m.kind[a] == SEGMENT_VERTEX) {
       const Segment_2& s = m.segments[m.seg[a]];
-      Eigen::Matrix<double, 2, 1> B = (s.b - s.a).normalized();
-      step = constrained_newton_step<2, 1>(g, h, B);
+      const Eigen::Matrix<double, 2, 1> B = (s.b - s.a).normalized();
+      u = internal::relax_vertex<2, 1>(m.point[a], m.tensor[a], m_star_simplices, B, m_metric,
+                                       [&s](const V2& p) { return s.project(p); }, quality, m_opt.quality_guard);
     } else {
-      step = constrained_newton_step<2, 2>(g, h, M2::Identity());
+      u = internal::relax_vertex<2, 2>(m.point[a], m.tensor[a], m_star_simplices, M2::Identity(), m_metric,
+                                       [](const V2& p) { return p; }, quality, m_opt.quality_guard);
     }
-    ++m_stats.vertex_updates;
-    if(!step.allFinite() || step.squaredNorm() == 0.) return 0.;
-    const double guard = std::min(q0, m_opt.quality_guard);
-    V2 best_p = p0;
-    M2 best_M = Ma;
-    auto try_position = [&](double alpha, double& e) -> bool {
-      V2 p = p0 + alpha * step;
-      if(m.kind[a] == SEGMENT_VERTEX) p = m.segments[m.seg[a]].project(p);
-      // orientation first (cheap), then the metric at the trial position
-      for(std::size_t k = 0; k < ns; ++k) {
-        const Simplex_points<2> P = {{p, m.point[m_b[k]], m.point[m_c[k]]}};
-        if(!(signed_volume<2>(P) > 0.)) return false;
-      }
-      M2 Mp = m_metric(p);
-      if(!is_spd<2>(Mp)) check_spd<2>(Mp, p, "metric field");
-      e = 0.;
-      for(std::size_t k = 0; k < ns; ++k) {
-        const Simplex_points<2> P = {{p, m.point[m_b[k]], m.point[m_c[k]]}};
-        const M2 H = (Mp + m.tensor[m_b[k]] + m.tensor[m_c[k]]) / 3.;
-        e += simplex_energy<2>(P, H);
-        if(m_opt.quality_guard > 0 && triangle_quality(P, H) < guard) return false;
-      }
-      best_p = p; best_M = Mp;
-      return true;
-    };
-    const double alpha = backtracking_line_search(e0, try_position);
-    if(alpha == 0.) return 0.;
+    if(!u.moved) return 0.;
     ++m_stats.accepted_moves;
-    const V2 d = best_p - p0;
-    m.point[a] = best_p;
-    m.tensor[a] = best_M;
-    return std::sqrt(std::max(0., d.dot(Ma * d)));
+    m.point[a] = u.p;
+    m.tensor[a] = u.M;
+    return u.metric_move;
   }
 
   /// One sweep over the active vertices in decreasing order of their previous displacement.
@@ -656,7 +626,8 @@ private:
   double m_bbox_area = 1., m_area_floor = 0.;
   std::vector<double> m_last_move, m_moves;
   std::vector<int> m_valence;
-  std::vector<int> m_order, m_star, m_star2, m_nbrs, m_nbrs2, m_b, m_c;
+  std::vector<Star_simplex<2>> m_star_simplices;
+  std::vector<int> m_order, m_star, m_star2, m_nbrs, m_nbrs2;
   Optimizer_statistics m_stats;
   Real_timer m_timer;
 };

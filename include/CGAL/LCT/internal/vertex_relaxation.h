@@ -1,0 +1,121 @@
+// Copyright (c) 2026 LCT_mesh_optimization contributors. All rights reserved.
+// This file is part of the LCT_mesh_optimization package for CGAL.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s)     : LCT_mesh_optimization contributors
+#ifndef CGAL_LCT_INTERNAL_VERTEX_RELAXATION_H
+#define CGAL_LCT_INTERNAL_VERTEX_RELAXATION_H
+
+// One LCT vertex update (Section 3.3), dimension-generic and mesh-free: Newton step on the star
+// energy with the vertex constrained to span(B) (free: B = I; boundary curve: its tangent; surface:
+// its tangent plane), then the backtracking line search with the metric re-evaluated at every
+// trial position and every trial checked for orientation and the quality guard. Every adapter
+// (2D triangulation, surface, volume) gathers its star into Star_simplex records and calls this.
+
+#include <CGAL/LCT/internal/core.h>
+#include <CGAL/LCT/internal/line_search.h>
+#include <CGAL/LCT/internal/metric_tensors.h>
+
+#include <vector>
+
+namespace CGAL {
+namespace LCT {
+namespace internal {
+
+/// A simplex of the star of the moving vertex p: its D other vertices, ordered so that
+/// (p, q[0], ..., q[D-1]) is positively oriented, and the sum of their D tensors.
+template <int D>
+struct Star_simplex
+{
+  std::array<Vec<D>, D> q;
+  Mat<D> tensor_sum;
+  Simplex_points<D> points(const Vec<D>& p) const
+  {
+    Simplex_points<D> P;
+    P[0] = p;
+    for(int i = 0; i < D; ++i) P[i + 1] = q[i];
+    return P;
+  }
+  Mat<D> tensor(const Mat<D>& Mp) const { return (Mp + tensor_sum) / double(D + 1); }
+};
+
+template <int D>
+struct Vertex_update
+{
+  bool moved = false;
+  Vec<D> p;
+  Mat<D> M;
+  double metric_move = 0.; // sqrt(d^T M_old d)
+};
+
+/// Star energy at p with vertex tensor Mp. Returns false if a simplex is not positively oriented
+/// or (when guard > 0) if a simplex quality drops below guard.
+template <int D, typename Quality>
+bool star_energy(const Vec<D>& p, const Mat<D>& Mp, const std::vector<Star_simplex<D>>& star,
+                 const Quality& quality, double guard, double& e)
+{
+  for(const auto& s : star)
+    if(!(signed_volume<D>(s.points(p)) > 0.)) return false;
+  e = 0.;
+  for(const auto& s : star) {
+    const Simplex_points<D> P = s.points(p);
+    const Mat<D> H = s.tensor(Mp);
+    e += simplex_energy<D>(P, H);
+    if(guard > 0 && quality(P, H) < guard) return false;
+  }
+  return true;
+}
+
+/// The vertex update. `metric(p)` evaluates the metric, `project(p)` maps a trial position back
+/// onto the constraint (identity for a free vertex), `quality(P, H)` is the guard's measure.
+/// guard_bound = 0 disables the guard; otherwise trials may not lower the smallest quality of the
+/// star below min(its current value, guard_bound).
+template <int D, int K, typename Metric, typename Project, typename Quality>
+Vertex_update<D> relax_vertex(const Vec<D>& p0, const Mat<D>& M0, const std::vector<Star_simplex<D>>& star,
+                              const Eigen::Matrix<double, D, K>& B, const Metric& metric, const Project& project,
+                              const Quality& quality, double guard_bound,
+                              const Line_search_parameters& ls = Line_search_parameters())
+{
+  Vertex_update<D> r;
+  r.p = p0;
+  r.M = M0;
+  if(star.empty()) return r;
+  Vec<D> g = Vec<D>::Zero();
+  Mat<D> h = Mat<D>::Zero();
+  double e0 = 0., q0 = 1.;
+  for(const auto& s : star) {
+    const Simplex_points<D> P = s.points(p0);
+    const Mat<D> H = s.tensor(M0);
+    e0 += simplex_energy<D>(P, H);
+    simplex_vertex_derivatives<D>(P, H, 0, g, h);
+    if(guard_bound > 0) q0 = std::min(q0, quality(P, H));
+  }
+  const Vec<D> step = constrained_newton_step<D, K>(g, h, B);
+  if(!step.allFinite() || step.squaredNorm() == 0.) return r;
+  const double guard = guard_bound > 0 ? std::min(q0, guard_bound) : 0.;
+  auto try_position = [&](double alpha, double& e) -> bool {
+    const Vec<D> p = project(Vec<D>(p0 + alpha * step));
+    for(const auto& s : star)
+      if(!(signed_volume<D>(s.points(p)) > 0.)) return false;
+    const Mat<D> Mp = metric(p);
+    if(!is_spd<D>(Mp)) check_spd<D>(Mp, p, "metric field");
+    if(!star_energy<D>(p, Mp, star, quality, guard, e)) return false;
+    r.p = p;
+    r.M = Mp;
+    return true;
+  };
+  if(backtracking_line_search(e0, try_position, ls) == 0.) {
+    r.p = p0;
+    r.M = M0;
+    return r;
+  }
+  r.moved = true;
+  const Vec<D> d = r.p - p0;
+  r.metric_move = std::sqrt(std::max(0., d.dot(M0 * d)));
+  return r;
+}
+
+} // namespace internal
+} // namespace LCT
+} // namespace CGAL
+
+#endif // CGAL_LCT_INTERNAL_VERTEX_RELAXATION_H
