@@ -1,3 +1,6 @@
 # Benchmarks: timed drivers printing figures (never pass/fail tests). See README.md here.
 add_executable(bench_lct_2 bench_lct_2.cpp)
 target_link_libraries(bench_lct_2 PRIVATE CGAL::LCT)
+# the shared data (2d/ex2a_bamg_1284.mesh for Example II's relaxation row); --data-dir overrides it
+get_filename_component(LCT_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/data" ABSOLUTE)
+target_compile_definitions(bench_lct_2 PRIVATE LCT_SHARED_DATA_DIR="${LCT_SHARED_DATA_DIR}")
