@@ -119,43 +119,15 @@ static void evaluate(Row& r, const std::vector<P2>& p, const std::vector<Tri>& t
 
 struct Our_statistics
 {
-  lint::Optimizer_statistics s;   // summed over the vertex-count attempts
-  int attempts = 0;
-  double final_scale = 1;         // metric scale factor the optimizer ended with (vertex target)
+  lint::Optimizer_statistics s;   // summed over the vertex-count attempts by run_optimizer
   CGAL::Mesh_optimization_return_code rc = CGAL::MESH_OPTIMIZATION_UNKNOWN_ERROR;
 };
 
-static void add(lint::Optimizer_statistics& a, const lint::Optimizer_statistics& b)
-{
-  a.vertex_updates += b.vertex_updates; a.accepted_moves += b.accepted_moves; a.flips += b.flips;
-  a.splits += b.splits; a.collapses += b.collapses; a.outer_iterations += b.outer_iterations;
-  a.relaxation_sweeps += b.relaxation_sweeps; a.seconds += b.seconds;
-}
-
-// internal::run_optimizer, with the statistics summed over its vertex-count attempts (the library
-// function reports the last attempt's only). Without a vertex target it *is* run_optimizer.
 template <typename MF>
 static void run_optimizer_summing(lint::Triangle_mesh_2& mesh, const MF& metric, const lint::Optimizer_options& o,
                                   std::size_t target, Our_statistics& st)
 {
-  if(target == 0) {
-    st.rc = lint::run_optimizer(mesh, metric, o, 0, &st.s);
-    st.attempts = 1;
-    return;
-  }
-  CGAL::LCT::Scaled_metric_field<MF> scaled(metric, 1.);
-  const double est = lint::estimate_vertex_count(mesh, metric, o.target_edge_length);
-  scaled.set_scale(double(target) / est);
-  for(int attempt = 0; attempt < 5; ++attempt) {
-    lint::Optimizer_2<CGAL::LCT::Scaled_metric_field<MF>> opt(mesh, scaled, o);
-    st.rc = opt.run();
-    add(st.s, opt.statistics());
-    ++st.attempts;
-    st.final_scale = scaled.scale();
-    const double nv = double(mesh.number_of_vertices());
-    if(std::abs(nv - double(target)) / double(target) <= 0.02) break;
-    scaled.set_scale(scaled.scale() * double(target) / nv);
-  }
+  st.rc = lint::run_optimizer(mesh, metric, o, target, &st.s);
 }
 
 static const char* rc_name(CGAL::Mesh_optimization_return_code rc)
@@ -177,8 +149,11 @@ static std::string stats_note(const Our_statistics& st, double seconds)
   os << "vertex updates " << st.s.vertex_updates << " (" << std::fixed << std::setprecision(0)
      << (seconds > 0 ? double(st.s.vertex_updates) / seconds : 0.) << " /s), accepted moves " << st.s.accepted_moves
      << ", flips " << st.s.flips << ", splits " << st.s.splits << ", collapses " << st.s.collapses
-     << ", outer iterations " << st.s.outer_iterations << ", relaxation sweeps " << st.s.relaxation_sweeps;
-  if(st.attempts > 1) os << ", vertex-count attempts " << st.attempts;
+     << ", outer iterations " << st.s.outer_iterations << ", relaxation sweeps " << st.s.relaxation_sweeps
+     << ", relaxation " << std::setprecision(3) << st.s.relaxation_seconds << " s = " << std::setprecision(0)
+     << (st.s.relaxation_seconds > 0 ? double(st.s.vertex_updates) / st.s.relaxation_seconds : 0.)
+     << " vertex updates/s in relaxation";
+  if(st.s.attempts > 1) os << ", vertex-count attempts " << st.s.attempts;
   os << ", optimizer " << std::setprecision(3) << st.s.seconds << " s, return code " << rc_name(st.rc);
   return os.str();
 }

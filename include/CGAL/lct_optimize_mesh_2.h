@@ -121,7 +121,7 @@ double estimate_vertex_count(const Triangle_mesh_2& mesh, const MetricField& met
 
 /// Runs the optimizer; with a vertex target, the metric is scaled by s (vertex count ~ s in 2D),
 /// starting from the integral estimate and corrected from the measured count until within 4%
-/// (at most three runs; the closest result is kept).
+/// (at most three runs; the closest result is kept). `stats` is summed over the runs.
 template <typename MetricField>
 Mesh_optimization_return_code run_optimizer(Triangle_mesh_2& mesh, const MetricField& metric,
                                             const Optimizer_options& o, std::size_t target_vertices,
@@ -157,11 +157,15 @@ Mesh_optimization_return_code run_optimizer(Triangle_mesh_2& mesh, const MetricF
     const Mesh_optimization_return_code rca = opt.run();
     const double nv = double(mesh.number_of_vertices());
     const double err = (nv - double(target_vertices)) / double(target_vertices);
+    if(stats) {
+      if(attempt == 0) *stats = opt.statistics(); else *stats += opt.statistics();
+      stats->attempts = attempt + 1;
+    }
     if(std::abs(err) < best_err) {
       best_err = std::abs(err);
       best = mesh;
       rc = rca;
-      if(stats) *stats = opt.statistics();
+      if(stats) stats->final_scale = scaled.scale();
     }
     if(std::abs(err) <= 0.04 || rca == TIME_LIMIT_REACHED) break;
     scaled.set_scale(scaled.scale() * double(target_vertices) / nv);

@@ -73,6 +73,16 @@ struct Optimizer_statistics
   std::size_t vertex_updates = 0, accepted_moves = 0, flips = 0, splits = 0, collapses = 0;
   int outer_iterations = 0, relaxation_sweeps = 0;
   double seconds = 0.;
+  double relaxation_seconds = 0.; // time spent in relaxation sweeps (vertex updates) only
+  int attempts = 1;                 // runs made by the vertex-count targeting
+  double final_scale = 1.;          // metric scale the vertex-count targeting ended with
+  Optimizer_statistics& operator+=(const Optimizer_statistics& b)
+  {
+    vertex_updates += b.vertex_updates; accepted_moves += b.accepted_moves; flips += b.flips;
+    splits += b.splits; collapses += b.collapses; outer_iterations += b.outer_iterations;
+    relaxation_sweeps += b.relaxation_sweeps; seconds += b.seconds; relaxation_seconds += b.relaxation_seconds;
+    return *this;
+  }
 };
 
 template <typename MetricField>
@@ -139,7 +149,7 @@ public:
       m_star_simplices[k].q = {{m.point[b], m.point[c]}};
       m_star_simplices[k].tensor_sum = m.tensor[b] + m.tensor[c];
     }
-    auto quality = [](const Simplex_points<2>& P, const M2& H) { return triangle_quality(P, H); };
+    auto quality = [](const Simplex_points<2>& P, const M2& H, double* q) { return triangle_energy_quality(P, H, q); };
     ++m_stats.vertex_updates;
     Vertex_update<2> u;
     if(m.kind[a] == SEGMENT_VERTEX) {
@@ -171,11 +181,13 @@ public:
         m_order.push_back(i);
     std::sort(m_order.begin(), m_order.end(), [&](int x, int y) { return m_last_move[x] > m_last_move[y]; });
     m_moves.clear();
+    m_moved.clear();
     std::vector<int> wake;
     for(int a : m_order) {
       const double d = relax_vertex(a);
       m_last_move[a] = d;
       m_moves.push_back(d);
+      if(d > 0) m_moved.push_back(a);
       if(m_opt.do_freeze && d >= m_opt.freeze_bound) wake.push_back(a);
     }
     // neighbours of moved vertices are active again
@@ -219,28 +231,46 @@ public:
     const M2 H2 = (m.tensor[d] + m.tensor[c] + m.tensor[a]) / 3.;
     const M2 H0 = m.triangle_tensor(t), H3 = m.triangle_tensor(t2);
     const Simplex_points<2> Q1 = m.triangle_points(t), Q2 = m.triangle_points(t2);
-    const double e_old = simplex_energy<2>(Q1, H0) + simplex_energy<2>(Q2, H3);
-    const double e_new = simplex_energy<2>(P1, H1) + simplex_energy<2>(P2, H2);
+    const bool guard = m_opt.quality_guard > 0;
+    double q[4] = {1., 1., 1., 1.};
+    const double e_old = triangle_energy_quality(Q1, H0, guard ? &q[0] : nullptr) +
+                         triangle_energy_quality(Q2, H3, guard ? &q[1] : nullptr);
+    const double e_new = triangle_energy_quality(P1, H1, guard ? &q[2] : nullptr) +
+                         triangle_energy_quality(P2, H2, guard ? &q[3] : nullptr);
     if(!(e_new < e_old * (1. + tol))) return false;
-    if(m_opt.quality_guard > 0) {
-      const double q_old = std::min(triangle_quality(Q1, H0), triangle_quality(Q2, H3));
-      const double q_new = std::min(triangle_quality(P1, H1), triangle_quality(P2, H2));
-      if(q_new < std::min(q_old, m_opt.quality_guard)) return false;
-    }
+    if(guard && std::min(q[2], q[3]) < std::min(std::min(q[0], q[1]), m_opt.quality_guard)) return false;
     return true;
   }
 
-  /// flips until none applies; returns the number of flips
-  std::size_t flip_pass()
+  /// flips until none applies; returns the number of flips. With only_moved, the candidates are
+  /// the edges of the triangles around the vertices moved by the last relaxation sweep (the only
+  /// ones whose flip test can have changed since the previous flip pass).
+  std::size_t flip_pass(bool only_moved = false)
   {
     Triangle_mesh_2& m = m_mesh;
     const bool valence_aware = m_opt.valence_aware_flips;
     if(valence_aware) compute_valences();
-    std::vector<std::pair<int, int>> stack;
-    for(int t = 0; t < int(m.v.size()); ++t)
-      if(m.alive[t])
-        for(int i = 0; i < 3; ++i)
-          if(m.n[t][i] > t && m.eseg[t][i] < 0) stack.emplace_back(t, i);
+    std::vector<std::pair<int, int>>& stack = m_flip_stack;
+    stack.clear();
+    if(!only_moved) {
+      for(int t = 0; t < int(m.v.size()); ++t)
+        if(m.alive[t])
+          for(int i = 0; i < 3; ++i)
+            if(m.n[t][i] > t && m.eseg[t][i] < 0) stack.emplace_back(t, i);
+    } else {
+      m_tri_stamp.resize(m.v.size(), 0);
+      ++m_stamp;
+      for(int a : m_moved) {
+        if(!m.vertex_alive(a)) continue;
+        m.star(a, m_star);
+        for(int t : m_star) {
+          if(m_tri_stamp[t] == m_stamp) continue;
+          m_tri_stamp[t] = m_stamp;
+          for(int i = 0; i < 3; ++i)
+            if(m.n[t][i] >= 0 && m.eseg[t][i] < 0) stack.emplace_back(t, i);
+        }
+      }
+    }
     std::size_t nf = 0;
     const std::size_t cap = 50 * m.number_of_triangles() + 1000;
     while(!stack.empty() && nf < cap) {
@@ -586,8 +616,10 @@ public:
       bool frozen = false;
       for(int k = 0; k < inner; ++k) {
         if(time_is_up()) break;
+        const double ts = m_timer.time();
         conv = relaxation_sweep();
-        const std::size_t nf = flip_pass();
+        m_stats.relaxation_seconds += m_timer.time() - ts;
+        const std::size_t nf = flip_pass(k > 0);
         if(m_order.empty() && nf == 0) { frozen = true; break; }
         if(conv < m_opt.convergence && nf == 0) break;
       }
@@ -627,6 +659,9 @@ private:
   std::vector<double> m_last_move, m_moves;
   std::vector<int> m_valence;
   std::vector<Star_simplex<2>> m_star_simplices;
+  std::vector<int> m_moved, m_tri_stamp;
+  int m_stamp = 0;
+  std::vector<std::pair<int, int>> m_flip_stack;
   std::vector<int> m_order, m_star, m_star2, m_nbrs, m_nbrs2;
   Optimizer_statistics m_stats;
   Real_timer m_timer;

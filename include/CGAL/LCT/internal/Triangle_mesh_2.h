@@ -219,11 +219,11 @@ public:
     const int a = v[t][i], d = v[t2][i2];
     if(a == d) return false;
     // the new edge a-d must not already exist
-    std::vector<int> s;
-    star(a, s);
-    for(int tt : s) for(int k = 0; k < 3; ++k) if(v[tt][k] == d) return false;
+    star(a, m_scratch);
+    for(int tt : m_scratch) for(int k = 0; k < 3; ++k) if(v[tt][k] == d) return false;
     return true;
   }
+  mutable std::vector<int> m_scratch;
 
   /// Flip the edge opposite v[t][i]. After the flip, t = (a, b, d), t2 = (d, c, a) where the old
   /// triangles were t = (a, b, c), t2 = (d, c, b).

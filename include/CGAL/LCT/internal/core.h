@@ -163,6 +163,26 @@ inline double triangle_quality(const Simplex_points<2>& p, const Mat<2>& H, doub
   return 4. * std::sqrt(3.) * a / (per * lmax);
 }
 
+/// Fused evaluation for triangles: E_tau (Eq. 5) and, if `xi` is given, the metric quality, sharing
+/// the metric edge lengths. Requires the triangle to be counter-clockwise for a meaningful xi.
+inline double triangle_energy_quality(const Simplex_points<2>& p, const Mat<2>& H, double* xi)
+{
+  const double area = ((p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[1][1] - p[0][1]) * (p[2][0] - p[0][0])) * 0.5;
+  double l2[3];
+  for(int i = 0; i < 3; ++i) {
+    const Vec<2> e = p[(i + 2) % 3] - p[(i + 1) % 3];
+    l2[i] = std::max(0., H(0, 0) * e[0] * e[0] + 2. * H(0, 1) * e[0] * e[1] + H(1, 1) * e[1] * e[1]);
+  }
+  const double E = std::abs(area) * 0.5 * (l2[0] + l2[1] + l2[2]) / 12.;
+  if(xi) {
+    const double l0 = std::sqrt(l2[0]), l1 = std::sqrt(l2[1]), lc = std::sqrt(l2[2]);
+    const double per = l0 + l1 + lc, lmax = std::max(l0, std::max(l1, lc));
+    const double detH = H(0, 0) * H(1, 1) - H(0, 1) * H(1, 0);
+    *xi = (per > 0 && lmax > 0) ? 4. * std::sqrt(3.) * area * std::sqrt(std::max(0., detH)) / (per * lmax) : 0.;
+  }
+  return E;
+}
+
 /// Newton step for a vertex with gradient g and Hessian h, constrained to the span of the
 /// columns of B (B = identity for a free vertex, a tangent line for a boundary vertex).
 template <int D, int K>

@@ -61,7 +61,8 @@ void check_spd(const Eigen::Matrix<double, D, D>& M, const Eigen::Matrix<double,
 template <int D>
 Eigen::Matrix<double, D, D> majorant(const Eigen::Matrix<double, D, D>& H, double delta)
 {
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, D, D>> es(0.5 * (H + H.transpose()));
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, D, D>> es;
+  es.computeDirect(Eigen::Matrix<double, D, D>(0.5 * (H + H.transpose()))); // closed form for 2x2, 3x3
   Eigen::Matrix<double, D, 1> l = es.eigenvalues().cwiseAbs();
   Eigen::Matrix<double, D, D> M = es.eigenvectors() * l.asDiagonal() * es.eigenvectors().transpose();
   M += delta * Eigen::Matrix<double, D, D>::Identity();
@@ -73,6 +74,7 @@ template <int D>
 Eigen::Matrix<double, D, D> normalise_hessian_metric(const Eigen::Matrix<double, D, D>& M, double p)
 {
   const double det = M.determinant();
+  if(p == 1. && D == 2) return (1. / std::sqrt(std::sqrt(det))) * M; // det^(-1/4), the common case
   return std::pow(det, -1. / (2. * p + D)) * M;
 }
 

@@ -49,30 +49,32 @@ struct Vertex_update
 
 /// Star energy at p with vertex tensor Mp. Returns false if a simplex is not positively oriented
 /// or (when guard > 0) if a simplex quality drops below guard.
-template <int D, typename Quality>
+/// `eval(P, H, double* q)` returns E_tau and, when q is not null, the guard's quality measure
+/// (for triangles: triangle_energy_quality).
+template <int D, typename Eval>
 bool star_energy(const Vec<D>& p, const Mat<D>& Mp, const std::vector<Star_simplex<D>>& star,
-                 const Quality& quality, double guard, double& e)
+                 const Eval& eval, double guard, double& e, bool check_orientation = true)
 {
-  for(const auto& s : star)
-    if(!(signed_volume<D>(s.points(p)) > 0.)) return false;
+  if(check_orientation)
+    for(const auto& s : star)
+      if(!(signed_volume<D>(s.points(p)) > 0.)) return false;
   e = 0.;
   for(const auto& s : star) {
-    const Simplex_points<D> P = s.points(p);
-    const Mat<D> H = s.tensor(Mp);
-    e += simplex_energy<D>(P, H);
-    if(guard > 0 && quality(P, H) < guard) return false;
+    double q = 1.;
+    e += eval(s.points(p), s.tensor(Mp), guard > 0 ? &q : nullptr);
+    if(guard > 0 && q < guard) return false;
   }
   return true;
 }
 
 /// The vertex update. `metric(p)` evaluates the metric, `project(p)` maps a trial position back
-/// onto the constraint (identity for a free vertex), `quality(P, H)` is the guard's measure.
+/// onto the constraint (identity for a free vertex), `eval` as in star_energy().
 /// guard_bound = 0 disables the guard; otherwise trials may not lower the smallest quality of the
 /// star below min(its current value, guard_bound).
-template <int D, int K, typename Metric, typename Project, typename Quality>
+template <int D, int K, typename Metric, typename Project, typename Eval>
 Vertex_update<D> relax_vertex(const Vec<D>& p0, const Mat<D>& M0, const std::vector<Star_simplex<D>>& star,
                               const Eigen::Matrix<double, D, K>& B, const Metric& metric, const Project& project,
-                              const Quality& quality, double guard_bound,
+                              const Eval& eval, double guard_bound,
                               const Line_search_parameters& ls = Line_search_parameters())
 {
   Vertex_update<D> r;
@@ -85,9 +87,10 @@ Vertex_update<D> relax_vertex(const Vec<D>& p0, const Mat<D>& M0, const std::vec
   for(const auto& s : star) {
     const Simplex_points<D> P = s.points(p0);
     const Mat<D> H = s.tensor(M0);
-    e0 += simplex_energy<D>(P, H);
+    double q = 1.;
+    e0 += eval(P, H, guard_bound > 0 ? &q : nullptr);
     simplex_vertex_derivatives<D>(P, H, 0, g, h);
-    if(guard_bound > 0) q0 = std::min(q0, quality(P, H));
+    q0 = std::min(q0, q);
   }
   const Vec<D> step = constrained_newton_step<D, K>(g, h, B);
   if(!step.allFinite() || step.squaredNorm() == 0.) return r;
@@ -98,7 +101,7 @@ Vertex_update<D> relax_vertex(const Vec<D>& p0, const Mat<D>& M0, const std::vec
       if(!(signed_volume<D>(s.points(p)) > 0.)) return false;
     const Mat<D> Mp = metric(p);
     if(!is_spd<D>(Mp)) check_spd<D>(Mp, p, "metric field");
-    if(!star_energy<D>(p, Mp, star, quality, guard, e)) return false;
+    if(!star_energy<D>(p, Mp, star, eval, guard, e, false)) return false;
     r.p = p;
     r.M = Mp;
     return true;
