@@ -34,7 +34,7 @@ static void usage(std::ostream& os)
         "  --no-refine             pure relaxation, vertex count kept\n"
         "  --vertices N            scale the metric to get about N vertices\n"
         "  --target-edge-length L  target metric edge length (default 1)\n"
-        "  --edge-length-ratio B   split above B*L, collapse below L/B (default 1.5)\n"
+        "  --edge-length-ratio B   split above B*L, collapse below L/B (default 1.3; the paper: 1.5)\n"
         "  --quality-guard Q       smallest xi a move may create (default 0.3, 0 = plain energy descent)\n"
         "  --iterations K          maximum outer iterations\n"
         "  --time-limit S          seconds\n"
@@ -126,7 +126,7 @@ int main(int argc, char** argv)
   double scale = 1.;
   bool scale_given = false, refine = true, quiet = false, have_box = false, evaluate_only = false;
   std::size_t vertices = 0;
-  double L = 1., beta = 1.5, guard = 0.3, time_limit = 0., convergence = 0.02;
+  double L = 1., beta = 1.3, guard = 0.3, time_limit = 0., convergence = 0.02;
   int iterations = 0;
   std::vector<double> box;
   try {

@@ -53,7 +53,7 @@ Optimizer_options options_from_np(const NP& np)
   o.freeze_bound = choose_parameter(get_parameter(np, lnp::vertex_freeze_bound), 0.01);
   o.do_freeze = choose_parameter(get_parameter(np, lnp::freeze), true);
   o.target_edge_length = choose_parameter(get_parameter(np, lnp::target_edge_length), 1.);
-  o.edge_length_ratio = choose_parameter(get_parameter(np, lnp::edge_length_ratio), 1.5);
+  o.edge_length_ratio = choose_parameter(get_parameter(np, lnp::edge_length_ratio), 1.3);
   o.refine = !choose_parameter(get_parameter(np, lnp::relaxation_only), false);
   o.quality_guard = choose_parameter(get_parameter(np, lnp::quality_guard), 0.3);
   o.flip_area_floor = choose_parameter(get_parameter(np, lnp::flip_area_floor), 1e-8);
@@ -273,7 +273,7 @@ mesh_polygon_2(const std::vector<std::vector<Eigen::Vector2d>>& loops, const Met
     \cgalParamNBegin{target_edge_length} \cgalParamDescription{target metric edge length \f$ L \f$}
       \cgalParamType{double} \cgalParamDefault{1} \cgalParamNEnd
     \cgalParamNBegin{edge_length_ratio} \cgalParamDescription{\f$ \beta \f$: split above \f$ \beta L \f$, collapse below \f$ L/\beta \f$}
-      \cgalParamType{double} \cgalParamDefault{1.5} \cgalParamNEnd
+      \cgalParamType{double} \cgalParamDefault{1.3} \cgalParamNEnd
     \cgalParamNBegin{relaxation_only} \cgalParamDescription{no split or collapse: the vertex count is kept}
       \cgalParamType{bool} \cgalParamDefault{false} \cgalParamNEnd
     \cgalParamNBegin{quality_guard} \cgalParamDescription{a move, flip or collapse may not lower the smallest metric

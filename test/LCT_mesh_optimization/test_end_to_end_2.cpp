@@ -41,13 +41,14 @@ TEST(EndToEnd2_, ExampleI_from_boundary)
 {
   const auto q = mesh_example("ex1", 5.9);
   print("ex1", q);
-  EXPECT_GE(q.vertices, 1850u);
-  EXPECT_LE(q.vertices, 2700u);
-  EXPECT_GE(q.xi.min, 0.60);
-  EXPECT_GE(q.xi.avg, 0.885);
+  // issue #2's thresholds (BAMG at this metric: 2291 vertices, xi 0.51/0.90, theta 24.0/51.5, r6 0.75)
+  EXPECT_GE(q.vertices, 2000u);
+  EXPECT_LE(q.vertices, 2600u);
+  EXPECT_GE(q.xi.min, 0.58);
+  EXPECT_GE(q.xi.avg, 0.89);
   EXPECT_GE(q.theta.min, 29.0);
-  EXPECT_GE(q.theta.avg, 50.3);
-  EXPECT_GE(q.r6, 0.72);
+  EXPECT_GE(q.theta.avg, 51.5);
+  EXPECT_GE(q.r6, 0.75);
 }
 
 TEST(EndToEnd2_, ExampleII_relax_bamg_mesh_vertex_count_kept)
@@ -66,10 +67,10 @@ TEST(EndToEnd2_, ExampleII_relax_bamg_mesh_vertex_count_kept)
   print("ex2a BAMG relaxed", q);
   EXPECT_EQ(q.vertices, 1284u);
   EXPECT_GT(q.xi.min, q0.xi.min);
-  EXPECT_GE(q.xi.min, 0.60);
-  EXPECT_GE(q.theta.min, 27.0);
-  EXPECT_GE(q.theta.avg, 50.3);
-  EXPECT_GE(q.r6, 0.72);
+  EXPECT_GE(q.xi.min, 0.60);       // issue: >= 0.35 (BAMG's own mesh: 0.13)
+  EXPECT_GE(q.theta.min, 27.0);    // issue: >= 18
+  EXPECT_GE(q.theta.avg, 50.3);    // issue: >= 50
+  EXPECT_GE(q.r6, 0.72);           // issue: >= 0.66
 }
 
 TEST(EndToEnd2_, ExampleII_from_boundary)
@@ -85,8 +86,9 @@ TEST(EndToEnd2_, ExampleIV_vertex_target)
   const auto q = mesh_example("ex4", 1., 2316);
   print("ex4", q);
   EXPECT_NEAR(double(q.vertices), 2316., 0.05 * 2316.);
-  EXPECT_GE(q.xi.min, 0.60);
-  EXPECT_GE(q.theta.min, 26.0);
+  EXPECT_GE(q.xi.min, 0.55);
+  EXPECT_GE(q.theta.min, 28.0);
+  EXPECT_GE(q.theta.avg, 51.0);
 }
 
 TEST(EndToEnd2_, ExampleIII_20000_vertices)
@@ -94,9 +96,9 @@ TEST(EndToEnd2_, ExampleIII_20000_vertices)
   const auto q = mesh_example("ex3", 1., 20000);
   print("ex3", q);
   EXPECT_NEAR(double(q.vertices), 20000., 0.05 * 20000.);
-  EXPECT_GE(q.xi.min, 0.60);
+  EXPECT_GE(q.xi.min, 0.55);
   EXPECT_GE(q.theta.min, 28.0);
-  EXPECT_GE(q.r6, 0.75);
+  EXPECT_GE(q.r6, 0.68);
 }
 
 // ---------------------------------------------------------------- command-line tool

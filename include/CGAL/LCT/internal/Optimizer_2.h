@@ -8,7 +8,7 @@
 // The drivers of Sections 3.3-3.4 on the 2D working mesh: relaxation pass (Newton vertex updates
 // with backtracking line search, vertices in order of their previous displacement), flip pass
 // (energy-decreasing flips until none applies), edge-length regularisation (metric split and
-// collapse, beta = 1.5), and the alternating outer loop.
+// collapse, beta = 1.3 by default; the paper: 1.5), and the alternating outer loop.
 //
 // Departures from the paper (documented in the manual):
 // - valence-regularising flips once per outer iteration (valence_tolerance);
@@ -57,7 +57,7 @@ struct Optimizer_options
   double freeze_bound = 0.01;      // metric move below which a vertex freezes
   bool do_freeze = true;
   double target_edge_length = 1.;  // L
-  double edge_length_ratio = 1.5;  // beta
+  double edge_length_ratio = 1.3;  // beta (the paper: 1.5; 1.3 measures better, see the manual)
   bool refine = true;              // false: pure relaxation, vertex count kept
   double quality_guard = 0.3;      // see above; 0 disables the guard
   double flip_area_floor = 1e-8;   // relative to the bounding-box area
