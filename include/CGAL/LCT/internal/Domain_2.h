@@ -101,6 +101,25 @@ inline void validate_polygon_domain(const std::vector<Polygon_loop_2>& loops)
     }
   }
   if(!(total > 0)) throw Invalid_input_error("zero-area domain");
+  // nesting: loops 1.. are holes of loop 0: inside it, and not inside one another
+  // (the loops do not intersect, so testing one vertex of each loop is enough)
+  auto inside = [](const Vec<2>& p, const Polygon_loop_2& l) {
+    bool in = false;
+    for(std::size_t i = 0, j = l.size() - 1; i < l.size(); j = i++)
+      if(((l[i][1] > p[1]) != (l[j][1] > p[1])) &&
+         (p[0] < (l[j][0] - l[i][0]) * (p[1] - l[i][1]) / (l[j][1] - l[i][1]) + l[i][0]))
+        in = !in;
+    return in;
+  };
+  for(std::size_t L = 1; L < loops.size(); ++L) {
+    if(!inside(loops[L][0], loops[0]))
+      throw Invalid_input_error("boundary loop " + std::to_string(L) +
+                                " is a hole but lies outside the outer boundary (loop 0)");
+    for(std::size_t K = 1; K < loops.size(); ++K)
+      if(K != L && inside(loops[L][0], loops[K]))
+        throw Invalid_input_error("boundary loop " + std::to_string(L) + " lies inside the hole " + std::to_string(K) +
+                                  " (islands inside holes are not supported)");
+  }
 }
 
 /// Split every boundary segment into pieces of metric length about `target` (at least one piece).
@@ -270,6 +289,30 @@ inline void build_mesh_from_triangles(const std::vector<Vec<2>>& pts, const std:
   mesh.build_adjacency();
   for(std::size_t i = 0; i < pts.size(); ++i)
     if(mesh.vtri[i] < 0) throw Invalid_input_error("vertex " + std::to_string(i + 1) + " is not used by any triangle");
+  {
+    // manifold vertices: the fan found by walking the neighbours holds every incident triangle
+    std::vector<int> incident(pts.size(), 0), fan;
+    for(const auto& t : tris) for(int k = 0; k < 3; ++k) incident[t[k]]++;
+    for(std::size_t i = 0; i < pts.size(); ++i) {
+      mesh.star(int(i), fan);
+      if(int(fan.size()) != incident[i])
+        throw Invalid_input_error("non-manifold vertex " + std::to_string(i + 1) + ": its " + std::to_string(incident[i]) +
+                                  " triangles do not form a single fan");
+    }
+  }
+  {
+    std::map<std::pair<int, int>, int> mesh_edges;
+    for(const auto& t : tris)
+      for(int k = 0; k < 3; ++k) mesh_edges[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}] = 1;
+    for(std::size_t k = 0; k < constrained.size(); ++k) {
+      const auto& e = constrained[k];
+      if(e[0] < 0 || e[1] < 0 || e[0] >= int(pts.size()) || e[1] >= int(pts.size()))
+        throw Invalid_input_error("constrained edge " + std::to_string(k + 1) + " has a vertex index out of range");
+      if(!mesh_edges.count({std::min(e[0], e[1]), std::max(e[0], e[1])}))
+        throw Invalid_input_error("constrained edge " + std::to_string(k + 1) + " (" + std::to_string(e[0] + 1) + ", " +
+                                  std::to_string(e[1] + 1) + ") is not an edge of the triangulation");
+    }
+  }
   // constrained edges: boundary + listed
   std::map<std::pair<int, int>, int> cons;
   for(const auto& e : constrained) cons[{std::min(e[0], e[1]), std::max(e[0], e[1])}] = -1;

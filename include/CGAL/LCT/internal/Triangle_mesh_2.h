@@ -124,8 +124,9 @@ public:
     if(t2 >= 0) n[t2][i2] = t;
   }
 
-  /// triangles around vertex `a`, in counter-clockwise order; the first one is the most clockwise
-  /// one when `a` is on the boundary. Returns true if the star is closed (a is interior).
+  /// triangles around vertex `a`, as one fan of consecutive triangles (each shares an edge with the
+  /// next; clockwise order, starting, on the boundary, from the most counter-clockwise one).
+  /// Returns true if the star is closed (a is interior).
   bool star(int a, std::vector<int>& out) const
   {
     out.clear();
@@ -303,8 +304,17 @@ public:
     int common = 0;
     for(int x : na) if(std::find(nb.begin(), nb.end(), x) != nb.end()) ++common;
     if(common != apexes) return false;
-    // the surviving triangles: at least one must remain around b
-    if(na.size() + nb.size() <= 4) return false;
+    // an interior edge joining two boundary vertices would pinch the domain
+    const bool a_open = !star(a, sbuf);
+    const bool b_open = !star(b, sbuf);
+    if(a_open && b_open && apexes == 2) return false;
+    // some triangle must survive
+    std::size_t remaining = 0;
+    star(a, sbuf);
+    remaining += sbuf.size();
+    star(b, sbuf);
+    remaining += sbuf.size();
+    if(remaining <= std::size_t(2 * apexes)) return false;
     return true;
   }
 
