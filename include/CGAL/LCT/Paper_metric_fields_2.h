@@ -46,9 +46,10 @@ struct Ex2a_function
   Tensor_2 hessian(const Point_2& p) const
   {
     const double x = p[0], y = p[1];
-    const double w = 10. * (std::sin(5. * y) - 2. * x);
+    const double s5 = std::sin(5. * y), c5 = std::cos(5. * y);
+    const double w = 10. * (s5 - 2. * x);
     const double t = std::tanh(w), s = 1. - t * t; // tanh' = s, tanh'' = -2 t s
-    const double wx = -20., wy = 50. * std::cos(5. * y), wyy = -250. * std::sin(5. * y);
+    const double wx = -20., wy = 50. * c5, wyy = -250. * s5;
     Tensor_2 H;
     const double hxx = -2. * t * s * wx * wx + 2. * y;
     const double hxy = -2. * t * s * wx * wy + 2. * x;
@@ -82,10 +83,11 @@ struct Ex4_function
   double value(const Point_2& p) const { return std::exp(std::sin(p[0]) + std::cos(p[1])); }
   Tensor_2 hessian(const Point_2& p) const
   {
-    const double x = p[0], y = p[1], u = value(p);
+    const double sx = std::sin(p[0]), cx = std::cos(p[0]), sy = std::sin(p[1]), cy = std::cos(p[1]);
+    const double u = std::exp(sx + cy);
     Tensor_2 H;
-    const double gx = std::cos(x), gy = -std::sin(y);
-    H << u * (gx * gx - std::sin(x)), u * gx * gy, u * gx * gy, u * (gy * gy - std::cos(y));
+    const double gx = cx, gy = -sy;
+    H << u * (gx * gx - sx), u * gx * gy, u * gx * gy, u * (gy * gy - cy);
     return H;
   }
 };
