@@ -26,7 +26,9 @@ CGAL::LCT::Quality_report_2 mesh_example(const std::string& name, double scale, 
   const auto metric = CGAL::LCT::paper::named_metric_2(name, scale);
   std::vector<P2> pts;
   std::vector<std::array<int, 3>> tris;
-  CGAL::LCT::mesh_polygon_2(square(metric.xmin, metric.xmax), metric, pts, tris, lct::number_of_vertices(nv));
+  const auto rc = CGAL::LCT::mesh_polygon_2(square(metric.xmin, metric.xmax), metric, pts, tris, lct::number_of_vertices(nv));
+  // the alternating loop must settle by itself (no split/collapse limit cycle up to the cap)
+  EXPECT_TRUE(rc == CGAL::CONVERGENCE_REACHED || rc == CGAL::ALL_VERTICES_FROZEN) << "return code " << int(rc);
   return CGAL::LCT::compute_quality_report_2(pts, tris, metric, metric.function);
 }
 

@@ -181,7 +181,6 @@ public:
         m_order.push_back(i);
     std::sort(m_order.begin(), m_order.end(), [&](int x, int y) { return m_last_move[x] > m_last_move[y]; });
     m_moves.clear();
-    m_moved.clear();
     std::vector<int> wake;
     for(int a : m_order) {
       const double d = relax_vertex(a);
@@ -243,8 +242,8 @@ public:
   }
 
   /// flips until none applies; returns the number of flips. With only_moved, the candidates are
-  /// the edges of the triangles around the vertices moved by the last relaxation sweep (the only
-  /// ones whose flip test can have changed since the previous flip pass).
+  /// the edges of the triangles around the vertices moved, split in or kept by a collapse since
+  /// the previous flip pass (the only edges whose flip test can have changed); the list is reset.
   std::size_t flip_pass(bool only_moved = false)
   {
     Triangle_mesh_2& m = m_mesh;
@@ -264,6 +263,7 @@ public:
         if(!m.vertex_alive(a)) continue;
         m.star(a, m_star);
         for(int t : m_star) {
+          if(t >= int(m_tri_stamp.size())) m_tri_stamp.resize(m.v.size(), 0);
           if(m_tri_stamp[t] == m_stamp) continue;
           m_tri_stamp[t] = m_stamp;
           for(int i = 0; i < 3; ++i)
@@ -271,6 +271,7 @@ public:
         }
       }
     }
+    m_moved.clear();
     std::size_t nf = 0;
     const std::size_t cap = 50 * m.number_of_triangles() + 1000;
     while(!stack.empty() && nf < cap) {
@@ -353,6 +354,7 @@ public:
         m.flip(t, i);
         m_valence[a]++; m_valence[d]++; m_valence[b]--; m_valence[c]--;
         for(int k = 0; k < 3; ++k) { wake_vertex(m.v[t][k]); wake_vertex(m.v[t2][k]); }
+        m_moved.push_back(a);
         ++nf;
         break; // t changed
       }
@@ -492,6 +494,7 @@ public:
       const M2 Mp = metric_at(p);
       const int nv = m.split_edge(t, i, p, Mp);
       wake_vertex(nv); wake_vertex(a); wake_vertex(b);
+      m_moved.push_back(nv); // its star holds every changed triangle
       ++ns;
     }
     m_stats.splits += ns;
@@ -544,6 +547,7 @@ public:
     if(m_opt.quality_guard > 0 && q_new < std::min(q_old, m_opt.quality_guard)) return false;
     m.collapse(a, b, target, Mt);
     wake_vertex(b);
+    m_moved.push_back(b); // its star holds every changed triangle
     m.neighbors(b, m_star, m_nbrs);
     for(int x : m_nbrs) wake_vertex(x);
     return true;
@@ -595,16 +599,26 @@ public:
   {
     m_timer.start();
     update_tensors();
+    flip_pass(); // the input mesh: every edge
+    m_moved.clear();
     const int max_outer = m_opt.max_iterations > 0 ? m_opt.max_iterations : 1000;
     Mesh_optimization_return_code rc = MAX_ITERATION_NUMBER_REACHED;
     bool converged = false;
+    bool refine = m_opt.refine;
+    int quiet_iterations = 0;
     for(int it = 1; it <= max_outer; ++it) {
       Iteration_info info;
       info.iteration = it;
       std::size_t ns = 0, nc = 0;
-      if(m_opt.refine) {
+      if(refine) {
         ns = split_pass();
         nc = collapse_pass();
+        // split/collapse limit cycles (an edge split here, a nearby one collapsed back, forever):
+        // once the regularisation only touches a handful of edges for several iterations in a
+        // row, it is considered settled and stops
+        const std::size_t few = 2 + m_mesh.number_of_vertices() / 1000;
+        quiet_iterations = (ns + nc <= few) ? quiet_iterations + 1 : 0;
+        if(quiet_iterations >= 5) { refine = false; ns = nc = 0; }
       }
       valence_flip_pass();
       const bool topo_changed = ns + nc > 0;
@@ -619,7 +633,7 @@ public:
         const double ts = m_timer.time();
         conv = relaxation_sweep();
         m_stats.relaxation_seconds += m_timer.time() - ts;
-        const std::size_t nf = flip_pass(k > 0);
+        const std::size_t nf = flip_pass(true);
         if(m_order.empty() && nf == 0) { frozen = true; break; }
         if(conv < m_opt.convergence && nf == 0) break;
       }
@@ -637,7 +651,7 @@ public:
         rc = frozen ? ALL_VERTICES_FROZEN : CONVERGENCE_REACHED;
         break;
       }
-      if(!m_opt.refine && it >= 1 && (conv < m_opt.convergence || frozen)) {
+      if(!refine && (conv < m_opt.convergence || frozen)) {
         converged = true;
         rc = frozen ? ALL_VERTICES_FROZEN : CONVERGENCE_REACHED;
         break;

@@ -28,6 +28,20 @@ std::string point_to_string(const Eigen::Matrix<double, D, 1>& p)
 
 /// true if M is finite, symmetric (to 1e-9 relative) and positive definite
 template <int D>
+bool is_spd(const Eigen::Matrix<double, D, D>& M);
+
+template <>
+inline bool is_spd<2>(const Eigen::Matrix<double, 2, 2>& M)
+{
+  // Sylvester's criterion, written out (this is on the hot path of every line-search trial)
+  const double a = M(0, 0), b = M(0, 1), c = M(1, 0), d = M(1, 1);
+  if(!(std::isfinite(a) && std::isfinite(b) && std::isfinite(c) && std::isfinite(d))) return false;
+  const double sc = std::max(std::max(std::abs(a), std::abs(d)), std::max(std::abs(b), std::abs(c)));
+  if(!(sc > 0) || std::abs(b - c) > 1e-9 * sc) return false;
+  return a > 0 && a * d - b * c > 1e-300 && a * d - b * c > 1e-24 * sc * sc;
+}
+
+template <int D>
 bool is_spd(const Eigen::Matrix<double, D, D>& M)
 {
   if(!M.allFinite()) return false;
