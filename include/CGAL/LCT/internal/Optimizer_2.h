@@ -63,7 +63,6 @@ struct Optimizer_options
   double flip_area_floor = 1e-8;   // relative to the bounding-box area
   int max_inner_iterations = 100;  // relaxation+flip sweeps per outer iteration (final phase)
   double worst_element_target = 0.7; // post-pass on triangles with xi below it; 0 disables
-  bool valence_aware_flips = false; // energy flips may not make valences less regular
   double valence_tolerance = 1.0;  // valence flips may raise the pair energy by this fraction; < 0 disables
   std::function<void(const Iteration_info&)> visitor;
 };
@@ -247,8 +246,6 @@ public:
   std::size_t flip_pass(bool only_moved = false)
   {
     Triangle_mesh_2& m = m_mesh;
-    const bool valence_aware = m_opt.valence_aware_flips;
-    if(valence_aware) compute_valences();
     std::vector<std::pair<int, int>>& stack = m_flip_stack;
     stack.clear();
     if(!only_moved) {
@@ -280,19 +277,8 @@ public:
       if(!m.alive[t] || m.n[t][i] < 0 || m.eseg[t][i] >= 0) continue;
       if(!flip_improves(t, i)) continue;
       const int t2 = m.n[t][i];
-      int va = -1, vb = -1, vc = -1, vd = -1;
-      if(valence_aware) {
-        const int i2 = m.neighbor_index(t2, t);
-        va = m.v[t][i]; vb = m.v[t][next3(i)]; vc = m.v[t][prev3(i)]; vd = m.v[t2][i2];
-        const int before = valence_cost(va, m_valence[va]) + valence_cost(vd, m_valence[vd]) +
-                           valence_cost(vb, m_valence[vb]) + valence_cost(vc, m_valence[vc]);
-        const int after = valence_cost(va, m_valence[va] + 1) + valence_cost(vd, m_valence[vd] + 1) +
-                          valence_cost(vb, m_valence[vb] - 1) + valence_cost(vc, m_valence[vc] - 1);
-        if(after > before) continue;
-      }
       if(!m.flip_is_topologically_valid(t, i)) continue;
       m.flip(t, i);
-      if(valence_aware) { m_valence[va]++; m_valence[vd]++; m_valence[vb]--; m_valence[vc]--; }
       ++nf;
       for(int k = 0; k < 3; ++k) {
         if(m.n[t][k] >= 0 && m.n[t][k] != t2 && m.eseg[t][k] < 0) stack.emplace_back(t, k);
@@ -501,49 +487,41 @@ public:
     return ns;
   }
 
+  /// For a collapse of `removed` into `kept` at `target` (tensor Mt): checks the triangles of the
+  /// star of `v` (removed or kept) that do not contain the other end point, as they will be with
+  /// v at target: orientation above the area floor, no new edge longer than beta L (which also
+  /// prevents split/collapse cycles); lowers q_new to their smallest quality.
+  bool collapsed_star_is_valid(int v, int other, const V2& target, const M2& Mt, double& q_new)
+  {
+    Triangle_mesh_2& m = m_mesh;
+    const double Lmax = m_opt.edge_length_ratio * m_opt.target_edge_length;
+    m.star(v, m_star2);
+    for(int t : m_star2) {
+      if(m.index_in(t, other) >= 0) continue;
+      const int iv = m.index_in(t, v);
+      const int x = m.v[t][next3(iv)], y = m.v[t][prev3(iv)];
+      const Simplex_points<2> P = {{target, m.point[x], m.point[y]}};
+      if(!(signed_volume<2>(P) > m_area_floor)) return false;
+      q_new = std::min(q_new, triangle_quality(P, (Mt + m.tensor[x] + m.tensor[y]) / 3.));
+      if(metric_length<2>(target, m.point[x], Mt, m.tensor[x]) > Lmax ||
+         metric_length<2>(target, m.point[y], Mt, m.tensor[y]) > Lmax) return false;
+    }
+    return true;
+  }
+
   /// try to collapse vertex `a` into vertex `b` (b kept at `target`); checks everything
   bool try_collapse(int a, int b, const V2& target)
   {
     Triangle_mesh_2& m = m_mesh;
     if(!m.collapse_is_topologically_valid(a, b, m_star, m_nbrs, m_nbrs2)) return false;
     const M2 Mt = metric_at(target);
-    const double Lmax = m_opt.edge_length_ratio * m_opt.target_edge_length;
-    // old quality around a and b, new triangles around a (those not containing b)
-    double q_old = 1.;
-    m.star(b, m_star2);
-    for(int t : m_star2) q_old = std::min(q_old, quality(t));
-    m.star(a, m_star);
-    bool ok = true;
-    double q_new = 1.;
-    for(int t : m_star) {
-      const int ia = m.index_in(t, a);
-      if(m.index_in(t, b) >= 0) { q_old = std::min(q_old, quality(t)); continue; }
-      q_old = std::min(q_old, quality(t));
-      const int x = m.v[t][next3(ia)], y = m.v[t][prev3(ia)];
-      const Simplex_points<2> P = {{target, m.point[x], m.point[y]}};
-      if(!(signed_volume<2>(P) > m_area_floor)) { ok = false; break; }
-      const M2 H = (Mt + m.tensor[x] + m.tensor[y]) / 3.;
-      q_new = std::min(q_new, triangle_quality(P, H));
-      // no new edge longer than beta L (prevents split/collapse cycles)
-      if(metric_length<2>(target, m.point[x], Mt, m.tensor[x]) > Lmax ||
-         metric_length<2>(target, m.point[y], Mt, m.tensor[y]) > Lmax) { ok = false; break; }
+    double q_old = 1., q_new = 1.;
+    for(int v : {a, b}) {
+      m.star(v, m_star);
+      for(int t : m_star) q_old = std::min(q_old, quality(t));
     }
-    if(!ok) return false;
-    // b's own triangles (not containing a) when b moves
-    if(target != m.point[b]) {
-      m.star(b, m_star2);
-      for(int t : m_star2) {
-        if(m.index_in(t, a) >= 0) continue;
-        const int ib = m.index_in(t, b);
-        const int x = m.v[t][next3(ib)], y = m.v[t][prev3(ib)];
-        const Simplex_points<2> P = {{target, m.point[x], m.point[y]}};
-        if(!(signed_volume<2>(P) > m_area_floor)) return false;
-        const M2 H = (Mt + m.tensor[x] + m.tensor[y]) / 3.;
-        q_new = std::min(q_new, triangle_quality(P, H));
-        if(metric_length<2>(target, m.point[x], Mt, m.tensor[x]) > Lmax ||
-           metric_length<2>(target, m.point[y], Mt, m.tensor[y]) > Lmax) return false;
-      }
-    }
+    if(!collapsed_star_is_valid(a, b, target, Mt, q_new)) return false;
+    if(target != m.point[b] && !collapsed_star_is_valid(b, a, target, Mt, q_new)) return false;
     if(m_opt.quality_guard > 0 && q_new < std::min(q_old, m_opt.quality_guard)) return false;
     m.collapse(a, b, target, Mt);
     wake_vertex(b);
