@@ -268,7 +268,7 @@ int main(int argc, char** argv)
       std::ofstream os(report);
       if(!os) throw CGAL::LCT::File_format_error(report, 0, "cannot open for writing");
       std::string j = q.to_json();
-      j.insert(j.size() - 2, ",\n  \"seconds\": " + std::to_string(seconds) + ",\n  \"return_code\": " + std::to_string(int(rc)));
+      j.insert(j.rfind("\n}"), ",\n  \"seconds\": " + std::to_string(seconds) + ",\n  \"return_code\": " + std::to_string(int(rc)));
       os << j;
     }
     if(!out_mesh.empty()) {

@@ -42,6 +42,12 @@ struct Quality_statistics
     s.dev = std::sqrt(var / double(x.size()));
     return s;
   }
+  /// `  "name": {"min": ..., "avg": ..., "dev": ..., "max": ...},` and a new line
+  void write_json(std::ostream& os, const char* name) const
+  {
+    os << "  \"" << name << "\": {\"min\": " << min << ", \"avg\": " << avg << ", \"dev\": " << dev
+       << ", \"max\": " << max << "},\n";
+  }
 };
 
 /*!
@@ -71,14 +77,10 @@ struct Quality_report_2
   {
     std::ostringstream os;
     os.precision(6);
-    auto st = [&](const char* n, const Quality_statistics& s) {
-      os << "  \"" << n << "\": {\"min\": " << s.min << ", \"avg\": " << s.avg << ", \"dev\": " << s.dev
-         << ", \"max\": " << s.max << "},\n";
-    };
     os << "{\n  \"vertices\": " << vertices << ",\n  \"triangles\": " << triangles << ",\n";
-    st("xi", xi);
-    st("theta", theta);
-    st("chi", chi);
+    xi.write_json(os, "xi");
+    theta.write_json(os, "theta");
+    chi.write_json(os, "chi");
     os << "  \"percent_theta_below_30\": " << percent_theta_below_30 << ",\n";
     os << "  \"r6\": " << r6 << ",\n";
     os << "  \"lct_energy\": " << lct_energy << ",\n";

@@ -44,13 +44,9 @@ struct Quality_report_3
   {
     std::ostringstream os;
     os.precision(6);
-    auto st = [&](const char* n, const Quality_statistics& s) {
-      os << "  \"" << n << "\": {\"min\": " << s.min << ", \"avg\": " << s.avg << ", \"dev\": " << s.dev
-         << ", \"max\": " << s.max << "},\n";
-    };
     os << "{\n  \"vertices\": " << vertices << ",\n  \"tetrahedra\": " << tetrahedra << ",\n";
-    st("dihedral_min", theta);
-    st("radius_edge", rho);
+    theta.write_json(os, "dihedral_min");
+    rho.write_json(os, "radius_edge");
     os << "  \"sliver_bound_deg\": " << sliver_bound << ",\n  \"slivers\": " << slivers << ",\n";
     os << "  \"inverted\": " << inverted << ",\n  \"lct_energy\": " << lct_energy << ",\n";
     os << "  \"dihedral_histogram_bin_deg\": " << histogram_bin << ",\n  \"dihedral_histogram\": [";
