@@ -714,9 +714,6 @@ int main(int argc, char** argv)
 
   std::cout << "bench_lct_2: LCT 2D pipeline vs BAMG (Fu et al. 2014, Section 4.1); CGAL " << CGAL_VERSION_STR
             << ", one thread, wall-clock seconds (std::chrono::steady_clock)\n";
-  for(const char* v : {"LCT_EXP_VTOL", "LCT_EXP_VAWARE", "LCT_EXP_GUARD"})
-    if(std::getenv(v)) std::cout << "warning: environment variable " << v << "=" << std::getenv(v)
-                                 << " changes the optimizer's options\n";
   std::cout << "machine: " << cpu_model() << ", " << std::thread::hardware_concurrency() << " hardware threads\n";
   if(peers) {
     std::string fv, gv;
