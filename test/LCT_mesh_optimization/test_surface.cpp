@@ -1,9 +1,12 @@
-// Curvature tensors (issue #4 groundwork) against closed forms: sphere, cylinder, torus.
+// Surface groundwork (issue #4): curvature tensors against closed forms (sphere, cylinder,
+// torus), and the tangent-plane relaxation through the generic core with projection.
 #include <CGAL/LCT/internal/curvature_tensors.h>
+#include <CGAL/LCT/internal/Surface_relaxer.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <map>
+#include <random>
 
 namespace {
 typedef Eigen::Vector3d P3;
@@ -126,4 +129,72 @@ TEST(Curvature_, SmoothingKeepsConstantCurvatureAndMetricFloor)
   EXPECT_NEAR(M(1, 1), 1e-4, 1e-16);
   EXPECT_NEAR(M(2, 2), 0., 1e-16);
   EXPECT_THROW(estimate_curvature_tensors(p, {{{0, 1, int(p.size())}}}), CGAL::LCT::Invalid_input_error);
+}
+
+// ------------------------------------------------------------------------ tangent-plane relaxation
+namespace {
+struct Uniform_3
+{
+  Eigen::Matrix3d M;
+  Eigen::Matrix3d operator()(const P3&) const { return M; }
+};
+
+double min_angle_deg(const std::vector<P3>& p, const Faces& f)
+{
+  double mn = 180.;
+  for(const auto& t : f)
+    for(int k = 0; k < 3; ++k) {
+      const P3 a = p[t[(k + 1) % 3]] - p[t[k]], b = p[t[(k + 2) % 3]] - p[t[k]];
+      mn = std::min(mn, std::acos(std::max(-1., std::min(1., a.normalized().dot(b.normalized())))) * 180. / M_PI);
+    }
+  return mn;
+}
+} // namespace
+
+TEST(SurfaceRelaxer_, RelaxesAJitteredSphereOnItsReference)
+{
+  using namespace CGAL::LCT::internal;
+  std::vector<P3> rp, p;
+  Faces rf, f;
+  icosphere(5, 1., rp, rf); // reference: 10242 vertices
+  icosphere(3, 1., p, f);   // mesh: 642 vertices, jittered in the tangent planes then projected
+  const Reference_surface ref(rp, rf);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> g(0., 0.012);
+  for(auto& x : p) x = ref.project(x + P3(g(rng), g(rng), g(rng)));
+  for(const auto& metric : {Uniform_3{Eigen::Matrix3d::Identity() * 400.},
+                            Uniform_3{Eigen::Matrix3d::Identity() * 400. + 2000. * P3(0, 0, 1) * P3(0, 0, 1).transpose()}}) {
+    std::vector<P3> q = p;
+    Surface_relaxer<Uniform_3> r(q, f, metric, ref);
+    const double e0 = r.total_energy();
+    const double a0 = min_angle_deg(q, f);
+    r.relax(15);
+    EXPECT_LT(r.total_energy(), e0);
+    EXPECT_GT(r.accepted_moves(), 1000u);
+    for(const auto& x : q) EXPECT_LT((ref.project(x) - x).norm(), 1e-9) << "vertex off the reference";
+    for(const auto& t : f) {
+      const P3 n = (q[t[1]] - q[t[0]]).cross(q[t[2]] - q[t[0]]);
+      EXPECT_GT(n.dot((q[t[0]] + q[t[1]] + q[t[2]]) / 3.), 0.) << "folded triangle";
+    }
+    if(metric.M(2, 2) == metric.M(0, 0)) {
+      const double a1 = min_angle_deg(q, f);
+      std::printf("isotropic sphere: smallest angle %.1f -> %.1f deg\n", a0, a1);
+      EXPECT_GT(a1, a0);
+    }
+  }
+}
+
+TEST(SurfaceRelaxer_, BadInputIsRejected)
+{
+  using namespace CGAL::LCT::internal;
+  std::vector<P3> p;
+  Faces f;
+  icosphere(1, 1., p, f);
+  EXPECT_THROW(Reference_surface(p, {}), CGAL::LCT::Invalid_input_error);
+  EXPECT_THROW(Reference_surface(p, {{{0, 1, 999}}}), CGAL::LCT::Invalid_input_error);
+  EXPECT_THROW(Reference_surface(p, {{{0, 0, 0}}}), CGAL::LCT::Invalid_input_error);
+  const Reference_surface ref(p, f);
+  const Uniform_3 m{Eigen::Matrix3d::Identity()};
+  Faces bad = {{{0, 1, 999}}};
+  EXPECT_THROW((Surface_relaxer<Uniform_3>(p, bad, m, ref)), CGAL::LCT::Invalid_input_error);
 }
