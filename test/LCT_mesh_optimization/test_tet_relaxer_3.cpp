@@ -1,13 +1,16 @@
-// The generic core vertex update in 3D (issue #3 groundwork): relaxation of the interior vertices
-// of a tetrahedral mesh. Property tests: the energy never increases, no tetrahedron inverts, the
+// Volume groundwork (issue #3): the generic core vertex update in 3D (relaxation of the interior
+// vertices of a tetrahedral mesh) and energy-decreasing 2-3 / 3-2 flips. Property tests: the energy never increases, no tetrahedron inverts, the
 // boundary stays, and the metric quality of a perturbed grid improves.
 #include <CGAL/LCT/internal/Tet_relaxer_3.h>
+#include <CGAL/LCT/internal/Tet_flips_3.h>
 #include <CGAL/LCT/Quality_report_3.h>
 #include <CGAL/LCT/Uniform_metric_field.h>
 #include <CGAL/LCT/Functor_metric_field.h>
 #include <gtest/gtest.h>
 
+#include <map>
 #include <random>
+#include <set>
 
 namespace {
 typedef Eigen::Vector3d P3;
@@ -139,4 +142,54 @@ TEST(TetRelaxer3_, MeanRatioIsOneForTheRegularTetrahedron)
   EXPECT_NEAR(s * CGAL::LCT::internal::tetrahedron_mean_ratio(p, M3::Identity()), 1., 1e-12);
   const CGAL::LCT::internal::Simplex_points<3> flat = {{P3(0, 0, 0), P3(1, 0, 0), P3(0, 1, 0), P3(1, 1, 1e-9)}};
   EXPECT_LT(std::abs(CGAL::LCT::internal::tetrahedron_mean_ratio(flat, M3::Identity())), 1e-5);
+}
+
+namespace {
+std::map<std::array<int, 3>, int> face_counts(const std::vector<std::array<int, 4>>& tets)
+{
+  std::map<std::array<int, 3>, int> f;
+  for(const auto& t : tets)
+    for(int k = 0; k < 4; ++k) {
+      std::array<int, 3> x = {{t[(k + 1) % 4], t[(k + 2) % 4], t[(k + 3) % 4]}};
+      std::sort(x.begin(), x.end());
+      f[x]++;
+    }
+  return f;
+}
+} // namespace
+
+TEST(TetFlips3_, EnergyFlipsKeepAValidConformingMesh)
+{
+  for(unsigned seed : {4u, 5u}) {
+    SCOPED_TRACE(seed);
+    Tet_grid g = kuhn_grid(5, 0.2, seed);
+    std::vector<M3> M;
+    const Aniso_metric metric{0.7 * seed, 12., 30.};
+    for(const auto& p : g.pts) M.push_back(metric(p));
+    double vol0 = 0.;
+    for(const auto& t : g.tets) vol0 += signed_volume<3>({{g.pts[t[0]], g.pts[t[1]], g.pts[t[2]], g.pts[t[3]]}});
+    std::set<std::array<int, 3>> boundary0;
+    for(const auto& kv : face_counts(g.tets)) if(kv.second == 1) boundary0.insert(kv.first);
+    CGAL::LCT::internal::Tet_flipper_3 fl(g.pts, M, g.tets);
+    const double e0 = fl.total_energy();
+    const std::size_t nf = fl.flip_all();
+    EXPECT_GT(fl.flips_23() + fl.flips_32(), 0u);
+    EXPECT_EQ(nf, fl.flips_23() + fl.flips_32());
+    EXPECT_LT(fl.total_energy(), e0);
+    double vol1 = 0.;
+    for(const auto& t : g.tets) {
+      const double v = signed_volume<3>({{g.pts[t[0]], g.pts[t[1]], g.pts[t[2]], g.pts[t[3]]}});
+      EXPECT_GT(v, 0.);
+      vol1 += v;
+    }
+    EXPECT_NEAR(vol1, vol0, 1e-12);
+    std::set<std::array<int, 3>> boundary1;
+    for(const auto& kv : face_counts(g.tets)) {
+      EXPECT_LE(kv.second, 2) << "non-conforming face";
+      if(kv.second == 1) boundary1.insert(kv.first);
+    }
+    EXPECT_EQ(boundary1, boundary0) << "a boundary face changed";
+    std::printf("seed %u: %zu 2-3 and %zu 3-2 flips, energy %.4g -> %.4g, %zu tetrahedra\n", seed, fl.flips_23(),
+                fl.flips_32(), e0, fl.total_energy(), g.tets.size());
+  }
 }
