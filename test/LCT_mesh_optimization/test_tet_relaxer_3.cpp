@@ -193,3 +193,24 @@ TEST(TetFlips3_, EnergyFlipsKeepAValidConformingMesh)
                 fl.flips_32(), e0, fl.total_energy(), g.tets.size());
   }
 }
+
+TEST(TetFlips3_, RelaxationWithFlipsImprovesMetricQuality)
+{
+  // a jittered grid under a uniform anisotropic metric (ratio 3 along a fixed axis); strongly
+  // varying anisotropy needs the regularisation and the sliver pass, which are still to come
+  Tet_grid g = kuhn_grid(6, 0.3, 8);
+  const P3 axis = P3(1, 2, 0.5).normalized();
+  const CGAL::LCT::Uniform_metric_field<3> metric(36. * (M3::Identity() + 8. * axis * axis.transpose()));
+  const auto q0 = CGAL::LCT::compute_quality_report_3(g.pts, g.tets, metric);
+  const std::size_t nv = g.pts.size();
+  const int its = CGAL::LCT::internal::relax_tetrahedral_mesh_3(g.pts, g.tets, metric, 15, 0.01);
+  const auto q1 = CGAL::LCT::compute_quality_report_3(g.pts, g.tets, metric);
+  std::printf("relax+flips (%d iterations): dihedral avg %.2f -> %.2f, rho avg %.3f -> %.3f, slivers %zu -> %zu, E %.4g -> %.4g\n",
+              its, q0.theta.avg, q1.theta.avg, q0.rho.avg, q1.rho.avg, q0.slivers, q1.slivers, q0.lct_energy, q1.lct_energy);
+  EXPECT_EQ(g.pts.size(), nv);
+  EXPECT_EQ(q1.inverted, 0u);
+  EXPECT_LT(q1.lct_energy, q0.lct_energy);
+  EXPECT_GT(q1.theta.avg, q0.theta.avg + 2.);
+  EXPECT_LT(q1.rho.avg, q0.rho.avg);
+  EXPECT_LT(q1.slivers, q0.slivers / 2);
+}

@@ -10,12 +10,14 @@
 // LCT energy of the new tetrahedra (H_tau = mean of the vertex tensors, Eq. 5) is below that of
 // the old ones, every new tetrahedron is positively oriented with a volume above
 // `volume_floor` times the bounding-box volume (the paper: 1e-8), and boundary faces are kept
-// (a boundary face is never flipped). 4-4 and boundary 2-2 flips are still to come.
+// (a boundary face is never flipped), and, as in 2D, a quality guard (a departure from the
+// paper). 4-4 and boundary 2-2 flips are still to come.
 
 #include <CGAL/LCT/internal/core.h>
 
 #include <algorithm>
 #include <array>
+#include <initializer_list>
 #include <map>
 #include <vector>
 
@@ -29,9 +31,11 @@ public:
   typedef Vec<3> V3;
   typedef Mat<3> M3;
 
+  /// quality_guard: a flip may not lower the smallest metric mean ratio of the tetrahedra it
+  /// replaces below min(their current smallest, quality_guard); 0 = the paper's energy criterion
   Tet_flipper_3(const std::vector<V3>& points, const std::vector<M3>& tensors, std::vector<std::array<int, 4>>& tets,
-                double volume_floor = 1e-8)
-    : m_p(points), m_M(tensors), m_t(tets)
+                double volume_floor = 1e-8, double quality_guard = 0.3)
+    : m_p(points), m_M(tensors), m_t(tets), m_guard(quality_guard)
   {
     V3 lo = points[0], hi = points[0];
     for(const auto& x : points) { lo = lo.cwiseMin(x); hi = hi.cwiseMax(x); }
@@ -42,6 +46,20 @@ public:
   {
     return simplex_energy<3>({{m_p[t[0]], m_p[t[1]], m_p[t[2]], m_p[t[3]]}},
                              (m_M[t[0]] + m_M[t[1]] + m_M[t[2]] + m_M[t[3]]) / 4.);
+  }
+  double quality(const std::array<int, 4>& t) const
+  {
+    return tetrahedron_mean_ratio({{m_p[t[0]], m_p[t[1]], m_p[t[2]], m_p[t[3]]}},
+                                  (m_M[t[0]] + m_M[t[1]] + m_M[t[2]] + m_M[t[3]]) / 4.);
+  }
+  /// the quality guard for replacing `old_tets` by `new_tets`
+  bool guard_ok(std::initializer_list<std::array<int, 4>> old_tets, std::initializer_list<std::array<int, 4>> new_tets) const
+  {
+    if(m_guard <= 0) return true;
+    double q_old = 1., q_new = 1.;
+    for(const auto& t : old_tets) q_old = std::min(q_old, quality(t));
+    for(const auto& t : new_tets) q_new = std::min(q_new, quality(t));
+    return q_new >= std::min(q_old, m_guard);
   }
   double volume(const std::array<int, 4>& t) const
   {
@@ -124,6 +142,7 @@ private:
       for(int t : kv.second) { e_old += energy(m_t[t]); v_old += std::abs(volume(m_t[t])); }
       if(std::abs(volume(t1) + volume(t2) - v_old) > 1e-9 * v_old) continue;
       if(!(energy(t1) + energy(t2) < e_old * (1. - 1e-12))) continue;
+      if(!guard_ok({m_t[kv.second[0]], m_t[kv.second[1]], m_t[kv.second[2]]}, {t1, t2})) continue;
       for(int t : kv.second) { touched[t] = 1; removed.push_back(t); }
       added.push_back(t1);
       added.push_back(t2);
@@ -147,6 +166,7 @@ private:
       const double v_new = volume(n1) + volume(n2) + volume(n3);
       if(std::abs(v_new - v_old) > 1e-9 * v_old) continue;
       if(!(energy(n1) + energy(n2) + energy(n3) < (energy(m_t[s]) + energy(m_t[u])) * (1. - 1e-12))) continue;
+      if(!guard_ok({m_t[s], m_t[u]}, {n1, n2, n3})) continue;
       touched[s] = touched[u] = 1;
       removed.push_back(s);
       removed.push_back(u);
@@ -168,6 +188,7 @@ private:
   const std::vector<M3>& m_M;
   std::vector<std::array<int, 4>>& m_t;
   double m_floor = 0.;
+  double m_guard = 0.3;
   std::size_t m_n23 = 0, m_n32 = 0;
 };
 

@@ -25,22 +25,6 @@ namespace CGAL {
 namespace LCT {
 namespace internal {
 
-/// Mean-ratio quality of a tetrahedron in the metric H: 12 (3 V_H)^(2/3) / sum of squared metric
-/// edge lengths; 1 for a regular tetrahedron, 0 when flat, negative when inverted.
-inline double tetrahedron_mean_ratio(const Simplex_points<3>& p, const Mat<3>& H)
-{
-  const double V = signed_volume<3>(p) * std::sqrt(std::max(0., H.determinant()));
-  double l2 = 0.;
-  for(int i = 0; i < 4; ++i)
-    for(int j = i + 1; j < 4; ++j) {
-      const Vec<3> e = p[j] - p[i];
-      l2 += e.dot(H * e);
-    }
-  if(!(l2 > 0)) return 0.;
-  const double c = std::cbrt(3. * std::abs(V));
-  return (V < 0 ? -1. : 1.) * 12. * c * c / l2;
-}
-
 struct Tet_relaxation_statistics
 {
   std::size_t vertex_updates = 0, accepted_moves = 0;
@@ -137,9 +121,11 @@ public:
   }
 
   /// sweeps over the interior vertices, in decreasing order of their previous move, until the
-  /// mean of the largest 1/500 moves is below `convergence` or `max_sweeps` is reached
-  void relax(int max_sweeps = 100, double convergence = 0.02)
+  /// mean of the largest 1/500 moves is below `convergence` or `max_sweeps` is reached; returns
+  /// the last value of that measure
+  double relax(int max_sweeps = 100, double convergence = 0.02)
   {
+    double measure = 0.;
     std::vector<double> last(m_p.size(), std::numeric_limits<double>::max());
     std::vector<int> order;
     std::vector<double> moves;
@@ -156,9 +142,13 @@ public:
       std::nth_element(moves.begin(), moves.begin() + (k - 1), moves.end(), std::greater<double>());
       double mean = 0.;
       for(std::size_t i = 0; i < k; ++i) mean += moves[i];
-      if(mean / double(k) < convergence) break;
+      measure = mean / double(k);
+      if(measure < convergence) break;
     }
+    return measure;
   }
+
+  const std::vector<M3>& tensors() const { return m_M; }
 
   const Tet_relaxation_statistics& statistics() const { return m_stats; }
 
@@ -173,6 +163,37 @@ private:
   std::vector<Star_simplex<3>> m_star;
   Tet_relaxation_statistics m_stats;
 };
+
+} // namespace internal
+} // namespace LCT
+} // namespace CGAL
+
+#include <CGAL/LCT/internal/Tet_flips_3.h>
+
+namespace CGAL {
+namespace LCT {
+namespace internal {
+
+/// Relaxation with the vertex count kept (the paper's "MMG3D-LCT" mode, without the sliver pass
+/// yet): alternates relaxation sweeps of the interior vertices and energy flip passes until the
+/// moves are below `convergence` and no flip applies, or `max_iterations`. Returns the number of
+/// iterations done.
+template <typename MetricField>
+int relax_tetrahedral_mesh_3(std::vector<Vec<3>>& points, std::vector<std::array<int, 4>>& tets,
+                             const MetricField& metric, int max_iterations = 20, double convergence = 0.02,
+                             double quality_guard = 0.3)
+{
+  int it = 0;
+  for(; it < max_iterations; ++it) {
+    Tet_relaxer_3<MetricField> r(points, tets, metric, quality_guard);
+    const double measure = r.relax(10, convergence);
+    const std::vector<Mat<3>> M = r.tensors();
+    Tet_flipper_3 f(points, M, tets, 1e-8, quality_guard);
+    const std::size_t nf = f.flip_all();
+    if(nf == 0 && measure < convergence) { ++it; break; }
+  }
+  return it;
+}
 
 } // namespace internal
 } // namespace LCT

@@ -183,6 +183,22 @@ inline double triangle_energy_quality(const Simplex_points<2>& p, const Mat<2>& 
   return E;
 }
 
+/// Mean-ratio quality of a tetrahedron in the metric H: 12 (3 V_H)^(2/3) / sum of squared metric
+/// edge lengths; 1 for a regular tetrahedron, 0 when flat, negative when inverted.
+inline double tetrahedron_mean_ratio(const Simplex_points<3>& p, const Mat<3>& H)
+{
+  const double V = signed_volume<3>(p) * std::sqrt(std::max(0., H.determinant()));
+  double l2 = 0.;
+  for(int i = 0; i < 4; ++i)
+    for(int j = i + 1; j < 4; ++j) {
+      const Vec<3> e = p[j] - p[i];
+      l2 += e.dot(H * e);
+    }
+  if(!(l2 > 0)) return 0.;
+  const double c = std::cbrt(3. * std::abs(V));
+  return (V < 0 ? -1. : 1.) * 12. * c * c / l2;
+}
+
 /// Newton step for a vertex with gradient g and Hessian h, constrained to the span of the
 /// columns of B (B = identity for a free vertex, a tangent line for a boundary vertex).
 template <int D, int K>
