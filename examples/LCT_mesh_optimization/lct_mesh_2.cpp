@@ -39,6 +39,8 @@ static void usage(std::ostream& os)
         "  --iterations K          maximum outer iterations\n"
         "  --time-limit S          seconds\n"
         "  --convergence C         relaxation stops when the largest metric moves average below C (default 0.02)\n"
+        "  --valence-flip-tolerance T  energy cost allowed to valence flips (default 1, negative: none)\n"
+        "  --min-quality-target Q  final worst-element pass below this xi (default 0.7, 0: none)\n"
         "  -o OUT.mesh  --svg OUT.svg  --png OUT.png  --vtu OUT.vtu  --report OUT.json\n"
         "  --quiet                 no progress output\n"
         "With no argument: Example I (--metric ex1 --metric-scale 5.9 on [-5.5,5.5]^2), writing\n"
@@ -126,7 +128,7 @@ int main(int argc, char** argv)
   double scale = 1.;
   bool scale_given = false, refine = true, quiet = false, have_box = false, evaluate_only = false;
   std::size_t vertices = 0;
-  double L = 1., beta = 1.3, guard = 0.3, time_limit = 0., convergence = 0.02;
+  double L = 1., beta = 1.3, guard = 0.3, time_limit = 0., convergence = 0.02, valence_tol = 1., min_quality = 0.7;
   int iterations = 0;
   std::vector<double> box;
   try {
@@ -161,6 +163,8 @@ int main(int argc, char** argv)
       }
       else if(a == "--time-limit") time_limit = parse_double(value(), a);
       else if(a == "--convergence") convergence = parse_double(value(), a);
+      else if(a == "--valence-flip-tolerance") valence_tol = parse_double(value(), a);
+      else if(a == "--min-quality-target") min_quality = parse_double(value(), a);
       else if(a == "-o") out_mesh = value();
       else if(a == "--svg") svg = value();
       else if(a == "--png") png = value();
@@ -198,7 +202,8 @@ int main(int argc, char** argv)
     std::vector<std::array<int, 3>> tris;
     auto np = lct::target_edge_length(L).edge_length_ratio(beta).relaxation_only(!refine).quality_guard(guard)
                 .maximum_running_time(time_limit).number_of_iterations(std::size_t(iterations))
-                .number_of_vertices(vertices).convergence(convergence).visitor(Progress{quiet});
+                .number_of_vertices(vertices).convergence(convergence).valence_flip_tolerance(valence_tol)
+                .min_quality_target(min_quality).visitor(Progress{quiet});
     const auto t0 = std::chrono::steady_clock::now();
     CGAL::Mesh_optimization_return_code rc;
     if(!initial_file.empty()) {
