@@ -171,15 +171,7 @@ static Row run_ours(const Example& ex, const Metric& metric)
     std::vector<Tri> tris;
     const auto t0 = Clock::now();
     lint::Triangle_mesh_2 mesh;
-    if(ex.target > 0) {   // as mesh_polygon_2: boundary discretised for the metric scaled to the target
-      lint::Triangle_mesh_2 coarse;
-      lint::build_mesh_from_polygon(loops, CGAL::LCT::Uniform_metric_field<2>(Eigen::Matrix2d::Identity() * 1e-12),
-                                    o.target_edge_length, coarse);
-      const double s = double(ex.target) / lint::estimate_vertex_count(coarse, metric, o.target_edge_length);
-      lint::build_mesh_from_polygon(loops, CGAL::LCT::Scaled_metric_field<Metric>(metric, s), o.target_edge_length, mesh);
-    } else {
-      lint::build_mesh_from_polygon(loops, metric, o.target_edge_length, mesh);
-    }
+    lint::build_initial_polygon_mesh(loops, metric, o.target_edge_length, ex.target, mesh); // as mesh_polygon_2
     run_optimizer_summing(mesh, metric, o, ex.target, st);
     lint::export_mesh(mesh, pts, tris);
     r.seconds = seconds_since(t0);

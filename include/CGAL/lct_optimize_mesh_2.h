@@ -119,6 +119,23 @@ double estimate_vertex_count(const Triangle_mesh_2& mesh, const MetricField& met
   return integrate_sqrt_det(mesh, metric) / (std::sqrt(3.) / 4. * L * L) / 2.;
 }
 
+/// The paper's initial mesh of a polygonal domain: the boundary split to metric length about L
+/// (for the metric scaled to aim at `target_vertices` when non-zero), then the constrained
+/// Delaunay triangulation of the boundary vertices.
+template <typename MetricField>
+void build_initial_polygon_mesh(const std::vector<Polygon_loop_2>& loops, const MetricField& metric, double L,
+                                std::size_t target_vertices, Triangle_mesh_2& mesh)
+{
+  if(target_vertices == 0) {
+    build_mesh_from_polygon(loops, metric, L, mesh);
+    return;
+  }
+  Triangle_mesh_2 coarse; // the corners only: the domain, to integrate the metric over
+  build_mesh_from_polygon(loops, Uniform_metric_field<2>(Eigen::Matrix2d::Identity() * 1e-12), L, coarse);
+  const double s = double(target_vertices) / estimate_vertex_count(coarse, metric, L);
+  build_mesh_from_polygon(loops, Scaled_metric_field<MetricField>(metric, s), L, mesh);
+}
+
 /// Runs the optimizer; with a vertex target, the metric is scaled by s (vertex count ~ s in 2D),
 /// starting from the integral estimate and corrected from the measured count until within 4%
 /// (at most three runs; the closest result is kept). `stats` is summed over the runs.
@@ -224,16 +241,7 @@ mesh_polygon_2(const std::vector<std::vector<Eigen::Vector2d>>& loops, const Met
   const std::size_t nv = choose_parameter(get_parameter(np, internal_np::number_of_vertices), std::size_t(0));
   const internal::Optimizer_options o = internal::options_from_np(np);
   internal::Triangle_mesh_2 mesh;
-  if(nv > 0) {
-    // boundary discretisation for the scaled metric
-    internal::Triangle_mesh_2 coarse;
-    internal::build_mesh_from_polygon(loops, Uniform_metric_field<2>(Eigen::Matrix2d::Identity() * 1e-12),
-                                      o.target_edge_length, coarse);
-    const double s = double(nv) / internal::estimate_vertex_count(coarse, metric, o.target_edge_length);
-    internal::build_mesh_from_polygon(loops, Scaled_metric_field<MetricField>(metric, s), o.target_edge_length, mesh);
-  } else {
-    internal::build_mesh_from_polygon(loops, metric, o.target_edge_length, mesh);
-  }
+  internal::build_initial_polygon_mesh(loops, metric, o.target_edge_length, nv, mesh);
   const Mesh_optimization_return_code rc = internal::run_optimizer(mesh, metric, o, nv);
   internal::export_mesh(mesh, points, triangles, boundary_edges);
   return rc;

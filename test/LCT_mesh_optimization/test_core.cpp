@@ -20,6 +20,7 @@
 #include <CGAL/LCT/Scaled_metric_field.h>
 #include <CGAL/LCT/Uniform_metric_field.h>
 
+#include <CGAL/LCT/Quality_report_2.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -107,34 +108,11 @@ double exact_interpolation_error_2(const Simplex_points<2>& p, const Mat<2>& H)
   return area * s / 3.;
 }
 
-/// independent check: 7-point degree-5 rule on an n x n subdivision of the triangle
-double subdivided_interpolation_error_2(const Simplex_points<2>& P, const Mat<2>& H, int n)
+/// second check: the quality report's subdivided 7-point degree-5 rule (exact for quadratics,
+/// so `n` is only kept for the call sites)
+double subdivided_interpolation_error_2(const Simplex_points<2>& P, const Mat<2>& H, int /*n*/)
 {
-  static const double a1 = 0.059715871789770, b1 = 0.470142064105115;
-  static const double a2 = 0.797426985353087, b2 = 0.101286507323456;
-  static const double w0 = 0.225, w1 = 0.132394152788506, w2 = 0.125939180544827;
-  const double bq[7][3] = {{1. / 3, 1. / 3, 1. / 3}, {a1, b1, b1}, {b1, a1, b1}, {b1, b1, a1},
-                           {a2, b2, b2}, {b2, a2, b2}, {b2, b2, a2}};
-  const double wq[7] = {w0, w1, w1, w1, w2, w2, w2};
-  const double u0 = quadratic<2>(P[0], H), u1 = quadratic<2>(P[1], H), u2 = quadratic<2>(P[2], H);
-  const double area = std::abs(signed_volume<2>(P));
-  double sum = 0;
-  for(int i = 0; i < n; ++i)
-    for(int j = 0; j < n - i; ++j)
-      for(int up = 0; up < 2; ++up) {
-        if(up && i + j >= n - 1) continue;
-        double c[3][2];
-        if(!up) { c[0][0] = i; c[0][1] = j; c[1][0] = i + 1; c[1][1] = j; c[2][0] = i; c[2][1] = j + 1; }
-        else { c[0][0] = i + 1; c[0][1] = j; c[1][0] = i + 1; c[1][1] = j + 1; c[2][0] = i; c[2][1] = j + 1; }
-        for(int q = 0; q < 7; ++q) {
-          const double s = (bq[q][0] * c[0][0] + bq[q][1] * c[1][0] + bq[q][2] * c[2][0]) / n;
-          const double t = (bq[q][0] * c[0][1] + bq[q][1] * c[1][1] + bq[q][2] * c[2][1]) / n;
-          const Vec<2> x = P[0] + s * (P[1] - P[0]) + t * (P[2] - P[0]);
-          const double uh = (1 - s - t) * u0 + s * u1 + t * u2;
-          sum += wq[q] * (uh - quadratic<2>(x, H));
-        }
-      }
-  return sum * area / double(n * n);
+  return CGAL::LCT::internal::odt_triangle_error(P, [&](const Vec<2>& x) { return quadratic<2>(x, H); });
 }
 
 /// exact integral over a tetrahedron of (uhat - u) by the 4-point degree-2 rule

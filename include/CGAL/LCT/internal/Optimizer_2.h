@@ -455,10 +455,11 @@ public:
     return false;
   }
 
-  std::size_t split_pass()
+  /// the edges longer (longer = true) or shorter than `bound` in metric length, as
+  /// (length, (a, b)), longest first or shortest first: the regularisation's priority order
+  std::vector<std::pair<double, std::pair<int, int>>> edges_by_metric_length(double bound, bool longer) const
   {
-    Triangle_mesh_2& m = m_mesh;
-    const double Lmax = m_opt.edge_length_ratio * m_opt.target_edge_length;
+    const Triangle_mesh_2& m = m_mesh;
     std::vector<std::pair<double, std::pair<int, int>>> cand;
     for(int t = 0; t < int(m.v.size()); ++t)
       if(m.alive[t])
@@ -466,9 +467,19 @@ public:
           const int a = m.v[t][next3(i)], b = m.v[t][prev3(i)];
           if(m.n[t][i] >= 0 && a > b) continue; // each edge once
           const double l = metric_edge_length(a, b);
-          if(l > Lmax) cand.push_back({l, {a, b}});
+          if(longer ? l > bound : l < bound) cand.push_back({l, {a, b}});
         }
-    std::sort(cand.begin(), cand.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    std::sort(cand.begin(), cand.end(), [longer](const auto& x, const auto& y) {
+      return longer ? x.first > y.first : x.first < y.first;
+    });
+    return cand;
+  }
+
+  std::size_t split_pass()
+  {
+    Triangle_mesh_2& m = m_mesh;
+    const double Lmax = m_opt.edge_length_ratio * m_opt.target_edge_length;
+    const auto cand = edges_by_metric_length(Lmax, true);
     std::size_t ns = 0;
     for(const auto& c : cand) {
       if(time_is_up()) break;
@@ -535,16 +546,7 @@ public:
   {
     Triangle_mesh_2& m = m_mesh;
     const double Lmin = m_opt.target_edge_length / m_opt.edge_length_ratio;
-    std::vector<std::pair<double, std::pair<int, int>>> cand;
-    for(int t = 0; t < int(m.v.size()); ++t)
-      if(m.alive[t])
-        for(int i = 0; i < 3; ++i) {
-          const int a = m.v[t][next3(i)], b = m.v[t][prev3(i)];
-          if(m.n[t][i] >= 0 && a > b) continue;
-          const double l = metric_edge_length(a, b);
-          if(l < Lmin) cand.push_back({l, {a, b}});
-        }
-    std::sort(cand.begin(), cand.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    const auto cand = edges_by_metric_length(Lmin, false);
     std::size_t nc = 0;
     for(const auto& c : cand) {
       if(time_is_up()) break;
