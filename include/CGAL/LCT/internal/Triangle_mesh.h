@@ -1,0 +1,465 @@
+// Copyright (c) 2026 LCT_mesh_optimization contributors. All rights reserved.
+// This file is part of the LCT_mesh_optimization package for CGAL.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s)     : LCT_mesh_optimization contributors
+#ifndef CGAL_LCT_INTERNAL_TRIANGLE_MESH_H
+#define CGAL_LCT_INTERNAL_TRIANGLE_MESH_H
+
+// Index-based triangle mesh with neighbour links: the working mesh of the 2D adapter (N = 2,
+// planar domain) and of the surface adapter (N = 3, a triangulated surface).
+// Triangle t has vertices v[t][0..2] (counter-clockwise; on a surface: consistently oriented) and neighbours n[t][i] across the edge
+// opposite v[t][i] (-1 on the domain boundary). Edges can be constrained (boundary of the domain
+// or an interior constraint); constrained edges carry the index of the input segment they lie on,
+// so that vertices on them slide along that segment and splits stay on it.
+// Deleted elements are tombstoned and recycled; indices of live elements never change.
+
+#include <CGAL/LCT/internal/core.h>
+#include <CGAL/LCT/Exceptions.h>
+
+#include <array>
+#include <vector>
+#include <algorithm>
+#include <string>
+#include <limits>
+
+namespace CGAL {
+namespace LCT {
+namespace internal {
+
+inline int next3(int i) { return i == 2 ? 0 : i + 1; }
+inline int prev3(int i) { return i == 0 ? 2 : i - 1; }
+
+/// a straight piece of a 2D boundary (or an interior constraint): vertices on it slide on its line
+struct Segment_2
+{
+  Vec<2> a, b;
+  Vec<2> project(const Vec<2>& p) const
+  {
+    const Vec<2> d = b - a;
+    const double l2 = d.squaredNorm();
+    double t = l2 > 0 ? (p - a).dot(d) / l2 : 0.;
+    return a + t * d;
+  }
+  Vec<2> tangent(const Vec<2>&) const { return (b - a).normalized(); }
+};
+
+/// a feature curve of a surface (or a border of an open surface): a polyline of the reference;
+/// vertices on it slide along it (closest point on the polyline)
+struct Polyline_curve_3
+{
+  std::vector<Vec<3>> pts;
+  /// closest point; `piece` receives the index of the closest piece
+  Vec<3> project(const Vec<3>& p, int* piece = nullptr) const
+  {
+    double best = std::numeric_limits<double>::max();
+    Vec<3> r = pts.empty() ? p : pts[0];
+    for(std::size_t i = 0; i + 1 < pts.size(); ++i) {
+      const Vec<3> d = pts[i + 1] - pts[i];
+      const double l2 = d.squaredNorm();
+      double t = l2 > 0 ? (p - pts[i]).dot(d) / l2 : 0.;
+      t = std::max(0., std::min(1., t));
+      const Vec<3> x = pts[i] + t * d;
+      const double e = (x - p).squaredNorm();
+      if(e < best) { best = e; r = x; if(piece) *piece = int(i); }
+    }
+    return r;
+  }
+  Vec<3> tangent(const Vec<3>& p) const
+  {
+    int i = 0;
+    project(p, &i);
+    if(pts.size() < 2) return Vec<3>::UnitX();
+    return (pts[i + 1] - pts[i]).normalized();
+  }
+};
+
+template <int N> struct Curve_type;
+template <> struct Curve_type<2> { typedef Segment_2 type; };
+template <> struct Curve_type<3> { typedef Polyline_curve_3 type; };
+
+enum Vertex_kind { FREE_VERTEX = 0, SEGMENT_VERTEX = 1, CORNER_VERTEX = 2 };
+
+template <int N>
+class Triangle_mesh
+{
+public:
+  typedef Vec<N> Point;
+  typedef Mat<N> Tensor;
+  typedef typename Curve_type<N>::type Curve;
+  // vertices
+  std::vector<Point> point;
+  std::vector<Tensor> tensor;     // cached metric tensor at the vertex
+  std::vector<int> kind;          // Vertex_kind
+  std::vector<int> seg;           // for SEGMENT_VERTEX: index in segments
+  std::vector<int> vtri;          // one incident live triangle, -1 if dead
+  // triangles
+  std::vector<std::array<int, 3>> v;
+  std::vector<std::array<int, 3>> n;
+  std::vector<std::array<int, 3>> eseg; // segment index of the edge opposite v[t][i], -1 if unconstrained
+  std::vector<int> ref;
+  std::vector<char> alive;
+  std::vector<Curve> segments;   // constraint curves (2D: straight segments)
+
+  std::vector<int> free_vertices, free_triangles;
+  std::size_t n_live_vertices = 0, n_live_triangles = 0;
+
+  std::size_t number_of_vertices() const { return n_live_vertices; }
+  std::size_t number_of_triangles() const { return n_live_triangles; }
+  bool vertex_alive(int i) const { return vtri[i] >= 0; }
+
+  int index_in(int t, int vert) const
+  {
+    for(int i = 0; i < 3; ++i) if(v[t][i] == vert) return i;
+    return -1;
+  }
+  int neighbor_index(int t, int t2) const
+  {
+    for(int i = 0; i < 3; ++i) if(n[t][i] == t2) return i;
+    return -1;
+  }
+  bool is_constrained(int t, int i) const { return eseg[t][i] >= 0; }
+
+  std::array<Point, 3> triangle_points(int t) const
+  {
+    return {{point[v[t][0]], point[v[t][1]], point[v[t][2]]}};
+  }
+  Tensor triangle_tensor(int t) const
+  {
+    return (tensor[v[t][0]] + tensor[v[t][1]] + tensor[v[t][2]]) / 3.;
+  }
+  /// signed area (2D), area (3D)
+  double area(int t) const
+  {
+    if constexpr(N == 2) return signed_volume<2>(triangle_points(t));
+    else return 0.5 * (point[v[t][1]] - point[v[t][0]]).cross(point[v[t][2]] - point[v[t][0]]).norm();
+  }
+
+  int add_vertex(const Point& p, const Tensor& M, int k, int s)
+  {
+    int i;
+    if(!free_vertices.empty()) {
+      i = free_vertices.back(); free_vertices.pop_back();
+      point[i] = p; tensor[i] = M; kind[i] = k; seg[i] = s; vtri[i] = -1;
+    } else {
+      i = int(point.size());
+      point.push_back(p); tensor.push_back(M); kind.push_back(k); seg.push_back(s); vtri.push_back(-1);
+    }
+    ++n_live_vertices;
+    return i;
+  }
+  int add_triangle(int a, int b, int c, int r)
+  {
+    int t;
+    if(!free_triangles.empty()) {
+      t = free_triangles.back(); free_triangles.pop_back();
+      v[t] = {{a, b, c}}; n[t] = {{-1, -1, -1}}; eseg[t] = {{-1, -1, -1}}; ref[t] = r; alive[t] = 1;
+    } else {
+      t = int(v.size());
+      v.push_back({{a, b, c}}); n.push_back({{-1, -1, -1}}); eseg.push_back({{-1, -1, -1}});
+      ref.push_back(r); alive.push_back(1);
+    }
+    vtri[a] = vtri[b] = vtri[c] = t;
+    ++n_live_triangles;
+    return t;
+  }
+  void kill_triangle(int t) { alive[t] = 0; free_triangles.push_back(t); --n_live_triangles; }
+  void kill_vertex(int i) { vtri[i] = -1; free_vertices.push_back(i); --n_live_vertices; }
+
+  void link(int t, int i, int t2, int i2)
+  {
+    if(t >= 0) n[t][i] = t2;
+    if(t2 >= 0) n[t2][i2] = t;
+  }
+
+  /// triangles around vertex `a`, as one fan of consecutive triangles (each shares an edge with the
+  /// next; clockwise order, starting, on the boundary, from the most counter-clockwise one).
+  /// Returns true if the star is closed (a is interior).
+  bool star(int a, std::vector<int>& out) const
+  {
+    out.clear();
+    const int t0 = vtri[a];
+    if(t0 < 0) return false;
+    // rotate clockwise until the boundary or back to t0
+    int t = t0;
+    for(;;) {
+      const int i = index_in(t, a);
+      const int tc = n[t][next3(i)]; // clockwise neighbour: across edge (a, v[prev])
+      if(tc < 0) break;
+      if(tc == t0) { t = t0; goto closed; }
+      t = tc;
+    }
+    // t is the most clockwise triangle; walk counter-clockwise
+    for(;;) {
+      out.push_back(t);
+      const int i = index_in(t, a);
+      const int tn = n[t][prev3(i)];
+      if(tn < 0) return false;
+      t = tn;
+      if(out.size() > 10000) return false; // corrupted
+    }
+  closed:
+    for(;;) {
+      out.push_back(t);
+      const int i = index_in(t, a);
+      t = n[t][prev3(i)];
+      if(t == t0 || t < 0) break;
+      if(out.size() > 10000) break;
+    }
+    return true;
+  }
+
+  /// vertices adjacent to a (unordered)
+  void neighbors(int a, std::vector<int>& star_buf, std::vector<int>& out) const
+  {
+    out.clear();
+    star(a, star_buf);
+    for(int t : star_buf) {
+      const int i = index_in(t, a);
+      const int b = v[t][next3(i)], c = v[t][prev3(i)];
+      if(std::find(out.begin(), out.end(), b) == out.end()) out.push_back(b);
+      if(std::find(out.begin(), out.end(), c) == out.end()) out.push_back(c);
+    }
+  }
+
+  /// Build neighbour links from the triangle list (after filling v). Throws on non-manifold input.
+  void build_adjacency()
+  {
+    struct He { int a, b, t, i; };
+    std::vector<He> hes;
+    hes.reserve(3 * v.size());
+    for(int t = 0; t < int(v.size()); ++t) {
+      if(!alive[t]) continue;
+      for(int i = 0; i < 3; ++i) {
+        int a = v[t][next3(i)], b = v[t][prev3(i)];
+        hes.push_back({std::min(a, b), std::max(a, b), t, i});
+      }
+    }
+    std::sort(hes.begin(), hes.end(), [](const He& x, const He& y) {
+      return x.a != y.a ? x.a < y.a : x.b < y.b;
+    });
+    for(std::size_t k = 0; k < hes.size();) {
+      std::size_t e = k + 1;
+      while(e < hes.size() && hes[e].a == hes[k].a && hes[e].b == hes[k].b) ++e;
+      if(e - k > 2)
+        throw Invalid_input_error("non-manifold edge (" + std::to_string(hes[k].a) + ", " +
+                                  std::to_string(hes[k].b) + ") shared by more than two triangles");
+      if(e - k == 2) {
+        const He& x = hes[k]; const He& y = hes[k + 1];
+        // consistent orientation: edge must be traversed in opposite directions
+        if(v[x.t][next3(x.i)] == v[y.t][next3(y.i)])
+          throw Invalid_input_error("inconsistently oriented triangles " + std::to_string(x.t) +
+                                    " and " + std::to_string(y.t));
+        n[x.t][x.i] = y.t; n[y.t][y.i] = x.t;
+      }
+      k = e;
+    }
+    for(int t = 0; t < int(v.size()); ++t)
+      if(alive[t]) for(int i = 0; i < 3; ++i) vtri[v[t][i]] = t;
+  }
+
+  // ---------------------------------------------------------------- local operations
+  /// can edge (t, i) be flipped: interior, unconstrained, convex quadrilateral
+  bool flip_is_topologically_valid(int t, int i) const
+  {
+    const int t2 = n[t][i];
+    if(t2 < 0 || eseg[t][i] >= 0) return false;
+    const int i2 = neighbor_index(t2, t);
+    const int a = v[t][i], d = v[t2][i2];
+    if(a == d) return false;
+    // the new edge a-d must not already exist
+    star(a, m_scratch);
+    for(int tt : m_scratch) for(int k = 0; k < 3; ++k) if(v[tt][k] == d) return false;
+    return true;
+  }
+  mutable std::vector<int> m_scratch;
+
+  /// Flip the edge opposite v[t][i]. After the flip, t = (a, b, d), t2 = (d, c, a) where the old
+  /// triangles were t = (a, b, c), t2 = (d, c, b).
+  void flip(int t, int i)
+  {
+    const int t2 = n[t][i];
+    const int i2 = neighbor_index(t2, t);
+    const int a = v[t][i], b = v[t][next3(i)], c = v[t][prev3(i)];
+    const int d = v[t2][i2];
+    // outer neighbours and constraint flags
+    const int n_ab = n[t][prev3(i)], s_ab = eseg[t][prev3(i)];   // edge a-b opposite c
+    const int n_ca = n[t][next3(i)], s_ca = eseg[t][next3(i)];   // edge c-a opposite b
+    const int ic2 = index_in(t2, c), ib2 = index_in(t2, b);
+    const int n_bd = n[t2][ic2], s_bd = eseg[t2][ic2];   // edge b-d opposite c
+    const int n_dc = n[t2][ib2], s_dc = eseg[t2][ib2];   // edge d-c opposite b
+    // new t = (a, b, d): opposite a: (b,d); opposite b: (d,a) = shared; opposite d: (a,b)
+    v[t] = {{a, b, d}};
+    // new t2 = (d, c, a): opposite d: (c,a); opposite c: (a,d) = shared; opposite a: (d,c)
+    v[t2] = {{d, c, a}};
+    n[t] = {{n_bd, t2, n_ab}}; eseg[t] = {{s_bd, -1, s_ab}};
+    n[t2] = {{n_ca, t, n_dc}}; eseg[t2] = {{s_ca, -1, s_dc}};
+    fix_back_link(n_bd, t2, t);
+    fix_back_link(n_ca, t, t2);
+    vtri[a] = t; vtri[b] = t; vtri[d] = t; vtri[c] = t2;
+  }
+
+  /// Split the edge (b, c) opposite a = v[t][i] at point p; returns the new vertex m.
+  /// t = (a, b, c) becomes (a, b, m) plus (a, m, c); the neighbour t2 = (d, c, b) becomes
+  /// (d, c, m) plus (d, m, b). The two halves inherit the edge's constraint.
+  int split_edge(int t, int i, const Point& p, const Tensor& M)
+  {
+    const int t2 = n[t][i];
+    const int s = eseg[t][i];
+    const int a = v[t][i], b = v[t][next3(i)], c = v[t][prev3(i)];
+    const int n_ab = n[t][prev3(i)], s_ab = eseg[t][prev3(i)];
+    const int n_ca = n[t][next3(i)], s_ca = eseg[t][next3(i)];
+    const int m = add_vertex(p, M, s >= 0 ? SEGMENT_VERTEX : FREE_VERTEX, s);
+    v[t] = {{a, b, m}};
+    const int tn = add_triangle(a, m, c, ref[t]);
+    int t2n = -1, d = -1, n_dc = -1, s_dc = -1, n_bd = -1, s_bd = -1;
+    if(t2 >= 0) {
+      const int i2 = neighbor_index(t2, t);
+      d = v[t2][i2];
+      const int ib2 = index_in(t2, b), ic2 = index_in(t2, c);
+      n_dc = n[t2][ib2]; s_dc = eseg[t2][ib2];
+      n_bd = n[t2][ic2]; s_bd = eseg[t2][ic2];
+      v[t2] = {{d, c, m}};
+      t2n = add_triangle(d, m, b, ref[t2]);
+    }
+    n[t] = {{t2n, tn, n_ab}};   eseg[t] = {{s, -1, s_ab}};
+    n[tn] = {{t2, n_ca, t}};    eseg[tn] = {{s, s_ca, -1}};
+    fix_back_link(n_ca, t, tn);
+    if(t2 >= 0) {
+      n[t2] = {{tn, t2n, n_dc}};  eseg[t2] = {{s, -1, s_dc}};
+      n[t2n] = {{t, n_bd, t2}};   eseg[t2n] = {{s, s_bd, -1}};
+      fix_back_link(n_bd, t2, t2n);
+      vtri[d] = t2; vtri[c] = t2; vtri[b] = t2n;
+    } else {
+      vtri[c] = tn;
+    }
+    vtri[a] = t; vtri[m] = t; if(t2 < 0) vtri[b] = t;
+    return m;
+  }
+
+  /// Link condition for collapsing edge (a, b): the common neighbours of a and b are exactly the
+  /// apexes of the triangles incident to the edge, and no other degeneracy appears.
+  bool collapse_is_topologically_valid(int a, int b, std::vector<int>& sbuf,
+                                       std::vector<int>& na, std::vector<int>& nb) const
+  {
+    neighbors(a, sbuf, na);
+    neighbors(b, sbuf, nb);
+    int apexes = 0;
+    star(a, sbuf);
+    bool has_edge = false;
+    for(int t : sbuf) if(index_in(t, b) >= 0) { has_edge = true; ++apexes; }
+    if(!has_edge) return false;
+    int common = 0;
+    for(int x : na) if(std::find(nb.begin(), nb.end(), x) != nb.end()) ++common;
+    if(common != apexes) return false;
+    // an interior edge joining two boundary vertices would pinch the domain
+    const bool a_open = !star(a, sbuf);
+    const bool b_open = !star(b, sbuf);
+    if(a_open && b_open && apexes == 2) return false;
+    // some triangle must survive
+    std::size_t remaining = 0;
+    star(a, sbuf);
+    remaining += sbuf.size();
+    star(b, sbuf);
+    remaining += sbuf.size();
+    if(remaining <= std::size_t(2 * apexes)) return false;
+    return true;
+  }
+
+private:
+  void fix_back_link(int nb, int old_t, int new_t)
+  {
+    if(nb < 0) return;
+    for(int k = 0; k < 3; ++k) if(n[nb][k] == old_t) { n[nb][k] = new_t; return; }
+  }
+
+public:
+  /// Collapse edge (a, b): vertex a is removed and its triangles are attached to b, which is
+  /// moved to `target`. The caller has checked the validity (link condition, orientation).
+  void collapse(int a, int b, const Point& target, const Tensor& M)
+  {
+    std::vector<int> s;
+    star(a, s);
+    // triangles containing both a and b die; their outer neighbours across the edges opposite a and
+    // opposite b are linked together
+    for(int t : s) {
+      const int ia = index_in(t, a);
+      const int ib = index_in(t, b);
+      if(ib < 0) continue;
+      const int ic = 3 - ia - ib;
+      const int na = n[t][ia], sa = eseg[t][ia]; // edge (b, c) opposite a
+      const int nb = n[t][ib], sb = eseg[t][ib]; // edge (a, c) opposite b
+      const int c = v[t][ic];
+      // after the collapse edge (a,c) becomes (b,c): link na and nb
+      const int ka = na >= 0 ? neighbor_index(na, t) : -1;
+      const int kb = nb >= 0 ? neighbor_index(nb, t) : -1;
+      if(na >= 0) { n[na][ka] = nb; }
+      if(nb >= 0) { n[nb][kb] = na; }
+      // keep a constraint flag if either edge was constrained
+      const int sc = sa >= 0 ? sa : sb;
+      if(na >= 0) eseg[na][ka] = sc;
+      if(nb >= 0) eseg[nb][kb] = sc;
+      vtri[c] = na >= 0 ? na : nb;
+      kill_triangle(t);
+    }
+    for(int t : s) {
+      if(!alive[t]) continue;
+      const int ia = index_in(t, a);
+      v[t][ia] = b;
+      vtri[b] = t;
+    }
+    point[b] = target;
+    tensor[b] = M;
+    kill_vertex(a);
+    // repair vtri of vertices whose recorded triangle died
+    for(int t : s) {
+      if(!alive[t]) continue;
+      for(int k = 0; k < 3; ++k) vtri[v[t][k]] = t;
+    }
+  }
+
+  /// number of distinct segments incident to a vertex via constrained edges (for classification)
+  void incident_constrained_edges(int a, std::vector<int>& star_buf, std::vector<std::pair<int, int>>& out) const
+  {
+    out.clear();
+    const bool closed = star(a, star_buf);
+    (void)closed;
+    for(int t : star_buf) {
+      const int i = index_in(t, a);
+      // edges (a, v[next]) opposite prev, and (a, v[prev]) opposite next
+      const int jn = next3(i), jp = prev3(i);
+      if(eseg[t][jp] >= 0) add_unique(out, v[t][jn], eseg[t][jp]);
+      if(eseg[t][jn] >= 0) add_unique(out, v[t][jp], eseg[t][jn]);
+    }
+  }
+
+  /// classify every vertex: FREE (no constrained edge), SEGMENT (exactly two constrained edges on
+  /// one segment), CORNER otherwise. Boundary edges must be constrained (call after assigning eseg).
+  void classify_vertices()
+  {
+    std::vector<int> sb;
+    std::vector<std::pair<int, int>> ce;
+    for(int a = 0; a < int(point.size()); ++a) {
+      if(!vertex_alive(a)) continue;
+      incident_constrained_edges(a, sb, ce);
+      if(ce.empty()) { kind[a] = FREE_VERTEX; seg[a] = -1; }
+      else if(ce.size() == 2 && ce[0].second == ce[1].second) { kind[a] = SEGMENT_VERTEX; seg[a] = ce[0].second; }
+      else { kind[a] = CORNER_VERTEX; seg[a] = -1; }
+    }
+  }
+
+private:
+  static void add_unique(std::vector<std::pair<int, int>>& out, int w, int s)
+  {
+    for(auto& e : out) if(e.first == w) return;
+    out.emplace_back(w, s);
+  }
+};
+
+typedef Triangle_mesh<2> Triangle_mesh_2;
+typedef Triangle_mesh<3> Triangle_mesh_3;
+
+} // namespace internal
+} // namespace LCT
+} // namespace CGAL
+
+#endif // CGAL_LCT_INTERNAL_TRIANGLE_MESH_H

@@ -1,0 +1,782 @@
+// Copyright (c) 2026 LCT_mesh_optimization contributors. All rights reserved.
+// This file is part of the LCT_mesh_optimization package for CGAL.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s)     : LCT_mesh_optimization contributors
+#ifndef CGAL_LCT_INTERNAL_TRIANGLE_OPTIMIZER_H
+#define CGAL_LCT_INTERNAL_TRIANGLE_OPTIMIZER_H
+
+// The drivers of Sections 3.3-3.4 on a triangle working mesh (Triangle_mesh<N>), written once for
+// planar domains and surfaces. The Geometry policy is the adapter: it maps a triangle to 2D
+// coordinates in its own plane with its 2x2 metric (identity for the plane, the triangle's plane
+// and the tangent metric on a surface), evaluates and checks the metric, projects onto the domain,
+// tests new triangles for folds (surfaces) and gathers a vertex star for the core vertex update.
+// See Planar_geometry_2 (below) and Surface_geometry (Surface_geometry.h).
+//
+// Passes: relaxation pass (Newton vertex updates
+// with backtracking line search, vertices in order of their previous displacement), flip pass
+// (energy-decreasing flips until none applies), edge-length regularisation (metric split and
+// collapse, beta = 1.3 by default; the paper: 1.5), and the alternating outer loop.
+//
+// Departures from the paper (documented in the manual):
+// - valence-regularising flips once per outer iteration (valence_tolerance);
+// - a final worst-element pass (the 2D counterpart of the paper's sliver elimination): triangles
+//   with xi below worst_element_target get quality-raising flips and vertex moves maximising the
+//   smallest xi of the star (not an energy descent);
+// - a quality guard. A vertex move, flip or
+// collapse is rejected when it lowers the smallest metric quality xi of the affected triangles
+// below min(its current value, quality_guard). Pure energy minimisation otherwise collapses
+// triangles along under-resolved fronts (Example II), which are genuine energy minima.
+
+#include <CGAL/LCT/internal/core.h>
+#include <CGAL/LCT/internal/line_search.h>
+#include <CGAL/LCT/internal/vertex_relaxation.h>
+#include <CGAL/LCT/internal/Triangle_mesh.h>
+#include <CGAL/LCT/internal/metric_tensors.h>
+#include <CGAL/Mesh_optimization_return_code.h>
+#include <CGAL/Real_timer.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <vector>
+
+namespace CGAL {
+namespace LCT {
+namespace internal {
+
+/// Progress report passed to the visitor after each outer iteration
+struct Iteration_info
+{
+  int iteration = 0;
+  std::size_t vertices = 0, triangles = 0;
+  std::size_t splits = 0, collapses = 0, flips = 0, moves = 0;
+  double energy = 0.;
+  double seconds = 0.;
+};
+
+struct Optimizer_options
+{
+  double time_limit = 0.;          // seconds, 0 = none
+  int max_iterations = 0;          // outer iterations, 0 = automatic cap
+  double convergence = 0.02;       // mean of the largest 1/500 metric moves
+  double freeze_bound = 0.01;      // metric move below which a vertex freezes
+  bool do_freeze = true;
+  double target_edge_length = 1.;  // L
+  double edge_length_ratio = 1.3;  // beta (the paper: 1.5; 1.3 measures better, see the manual)
+  bool refine = true;              // false: pure relaxation, vertex count kept
+  double quality_guard = 0.3;      // see above; 0 disables the guard
+  double flip_area_floor = 1e-8;   // relative to the bounding-box area
+  int max_inner_iterations = 100;  // relaxation+flip sweeps per outer iteration (final phase)
+  double worst_element_target = 0.7; // post-pass on triangles with xi below it; 0 disables
+  double valence_tolerance = 1.0;  // valence flips may raise the pair energy by this fraction; < 0 disables
+  std::function<void(const Iteration_info&)> visitor;
+};
+
+struct Optimizer_statistics
+{
+  std::size_t vertex_updates = 0, accepted_moves = 0, flips = 0, splits = 0, collapses = 0;
+  int outer_iterations = 0, relaxation_sweeps = 0;
+  double seconds = 0.;
+  double relaxation_seconds = 0.; // time spent in relaxation sweeps (vertex updates) only
+  int attempts = 1;                 // runs made by the vertex-count targeting
+  double final_scale = 1.;          // metric scale the vertex-count targeting ended with
+  Optimizer_statistics& operator+=(const Optimizer_statistics& b)
+  {
+    vertex_updates += b.vertex_updates; accepted_moves += b.accepted_moves; flips += b.flips;
+    splits += b.splits; collapses += b.collapses; outer_iterations += b.outer_iterations;
+    relaxation_sweeps += b.relaxation_sweeps; seconds += b.seconds; relaxation_seconds += b.relaxation_seconds;
+    return *this;
+  }
+};
+
+/// A triangle mapped into 2D coordinates of its own plane, with its 2x2 simplex metric
+struct Local_triangle
+{
+  Simplex_points<2> P;
+  Mat<2> H;
+};
+
+/// The planar adapter: triangles are their own local coordinates, the metric must be SPD
+template <typename MetricField>
+struct Planar_geometry_2
+{
+  static constexpr int N = 2;
+  static constexpr bool checks_splits = false; // a midpoint split is always valid in the plane
+  typedef Triangle_mesh<2> Mesh;
+  typedef Vec<2> Point;
+  typedef Mat<2> Tensor;
+
+  explicit Planar_geometry_2(const MetricField& m) : metric_field(m) {}
+  const MetricField& metric_field;
+
+  Tensor metric(const Point& p) const
+  {
+    Tensor M = metric_field(p);
+    check_spd<2>(M, p, "metric field");
+    return M;
+  }
+  Tensor metric_unchecked(const Point& p) const { return metric_field(p); }
+  bool metric_ok(const Tensor& M) const { return is_spd<2>(M); }
+  Local_triangle local(const Point& a, const Point& b, const Point& c, const Tensor& H) const
+  {
+    return {{{a, b, c}}, H};
+  }
+  bool fold_free(const Point&, const Point&, const Point&) const { return true; }
+  Point project_free(const Point& p) const { return p; }
+  bool collapse_keeps_error(const Point&, const Point&, const Point&) const { return true; }
+  /// the domain's measure scale for the area floor: the bounding-box area
+  double area_scale(const Mesh& m) const
+  {
+    Point lo = Point::Constant(std::numeric_limits<double>::max()), hi = -lo;
+    for(int i = 0; i < int(m.point.size()); ++i)
+      if(m.vertex_alive(i)) { lo = lo.cwiseMin(m.point[i]); hi = hi.cwiseMax(m.point[i]); }
+    return (hi - lo).prod();
+  }
+  /// the point at offset d (2D, in the vertex's tangent plane) from `base`, for free vertex a
+  Point displaced(const Mesh&, int, const Point& base, const Vec<2>& d) const { return base + d; }
+
+  /// the core vertex update on the star (triangles `star`) of vertex a
+  template <typename Eval>
+  Vertex_update<2> relax(const Mesh& m, int a, const std::vector<int>& star, std::vector<Star_simplex<2>>& buf,
+                         const Eval& eval, double guard) const
+  {
+    buf.resize(star.size());
+    for(std::size_t k = 0; k < star.size(); ++k) {
+      const int t = star[k];
+      const int i = m.index_in(t, a);
+      const int b = m.v[t][next3(i)], c = m.v[t][prev3(i)];
+      buf[k].q = {{m.point[b], m.point[c]}};
+      buf[k].tensor_sum = m.tensor[b] + m.tensor[c];
+    }
+    if(m.kind[a] == SEGMENT_VERTEX) {
+      const Segment_2& s = m.segments[m.seg[a]];
+      const Eigen::Matrix<double, 2, 1> B = (s.b - s.a).normalized();
+      return internal::relax_vertex<2, 1>(m.point[a], m.tensor[a], buf, B, metric_field,
+                                          [&s](const Point& p) { return s.project(p); }, eval, guard);
+    }
+    return internal::relax_vertex<2, 2>(m.point[a], m.tensor[a], buf, Tensor::Identity(), metric_field,
+                                        [](const Point& p) { return p; }, eval, guard);
+  }
+};
+
+template <typename Geometry>
+class Triangle_optimizer
+{
+public:
+  static constexpr int N = Geometry::N;
+  typedef typename Geometry::Mesh Mesh;
+  typedef typename Geometry::Point Point;
+  typedef typename Geometry::Tensor Tensor;
+  typedef Mat<2> M2;
+
+  Triangle_optimizer(Mesh& m, const Geometry& g, const Optimizer_options& o)
+    : m_mesh(m), m_geom(g), m_opt(o)
+  {
+    m_area_floor = o.flip_area_floor * g.area_scale(m);
+    m_last_move.assign(m.point.size(), std::numeric_limits<double>::max());
+  }
+
+  Tensor metric_at(const Point& p) const { return m_geom.metric(p); }
+
+  /// re-evaluate the cached tensors at every vertex
+  void update_tensors()
+  {
+    for(int i = 0; i < int(m_mesh.point.size()); ++i)
+      if(m_mesh.vertex_alive(i)) m_mesh.tensor[i] = metric_at(m_mesh.point[i]);
+  }
+
+  Local_triangle local(int a, int b, int c) const
+  {
+    const Mesh& m = m_mesh;
+    return m_geom.local(m.point[a], m.point[b], m.point[c], (m.tensor[a] + m.tensor[b] + m.tensor[c]) / 3.);
+  }
+  Local_triangle local(int t) const { return local(m_mesh.v[t][0], m_mesh.v[t][1], m_mesh.v[t][2]); }
+  /// a triangle with its first vertex replaced by (p, Mp)
+  Local_triangle local(const Point& p, const Tensor& Mp, int b, int c) const
+  {
+    const Mesh& m = m_mesh;
+    return m_geom.local(p, m.point[b], m.point[c], (Mp + m.tensor[b] + m.tensor[c]) / 3.);
+  }
+
+  double total_energy() const
+  {
+    double e = 0.;
+    for(int t = 0; t < int(m_mesh.v.size()); ++t)
+      if(m_mesh.alive[t]) { const Local_triangle L = local(t); e += simplex_energy<2>(L.P, L.H); }
+    return e;
+  }
+
+  double quality(int t) const { const Local_triangle L = local(t); return triangle_quality(L.P, L.H); }
+
+  double metric_edge_length(int a, int b) const
+  {
+    return metric_length<N>(m_mesh.point[a], m_mesh.point[b], m_mesh.tensor[a], m_mesh.tensor[b]);
+  }
+
+  // ------------------------------------------------------------------ vertex relaxation
+  /// One Newton update with line search of vertex a (the generic core update of
+  /// vertex_relaxation.h on the vertex's star, gathered by the geometry). Returns the metric
+  /// length of the move.
+  double relax_vertex(int a)
+  {
+    Mesh& m = m_mesh;
+    if(m.kind[a] == CORNER_VERTEX) return 0.;
+    m.star(a, m_star);
+    if(m_star.empty()) return 0.;
+    auto quality = [](const Simplex_points<2>& P, const M2& H, double* q) { return triangle_energy_quality(P, H, q); };
+    ++m_stats.vertex_updates;
+    const auto u = m_geom.relax(m, a, m_star, m_star_simplices, quality, m_opt.quality_guard);
+    if(!u.moved) return 0.;
+    ++m_stats.accepted_moves;
+    m.point[a] = u.p;
+    m.tensor[a] = u.M;
+    return u.metric_move;
+  }
+
+  /// One sweep over the active vertices in decreasing order of their previous displacement.
+  /// Returns the convergence measure: mean of the largest 1/500 metric moves.
+  double relaxation_sweep()
+  {
+    Mesh& m = m_mesh;
+    if(m_last_move.size() < m.point.size()) m_last_move.resize(m.point.size(), std::numeric_limits<double>::max());
+    m_order.clear();
+    for(int i = 0; i < int(m.point.size()); ++i)
+      if(m.vertex_alive(i) && m.kind[i] != CORNER_VERTEX &&
+         (!m_opt.do_freeze || m_last_move[i] >= m_opt.freeze_bound))
+        m_order.push_back(i);
+    std::sort(m_order.begin(), m_order.end(), [&](int x, int y) { return m_last_move[x] > m_last_move[y]; });
+    m_moves.clear();
+    std::vector<int> wake;
+    for(int a : m_order) {
+      const double d = relax_vertex(a);
+      m_last_move[a] = d;
+      m_moves.push_back(d);
+      if(d > 0) m_moved.push_back(a);
+      if(m_opt.do_freeze && d >= m_opt.freeze_bound) wake.push_back(a);
+    }
+    // neighbours of moved vertices are active again
+    if(m_opt.do_freeze)
+      for(int a : wake) {
+        m.neighbors(a, m_star, m_nbrs);
+        for(int b : m_nbrs)
+          if(m_last_move[b] < m_opt.freeze_bound) m_last_move[b] = m_opt.freeze_bound;
+      }
+    ++m_stats.relaxation_sweeps;
+    if(m_moves.empty()) return 0.;
+    const std::size_t k = std::max<std::size_t>(1, m_moves.size() / 500);
+    std::nth_element(m_moves.begin(), m_moves.begin() + (k - 1), m_moves.end(), std::greater<double>());
+    double s = 0.;
+    for(std::size_t i = 0; i < k; ++i) s += m_moves[i];
+    return s / double(k);
+  }
+
+  void wake_vertex(int a)
+  {
+    if(a >= int(m_last_move.size())) m_last_move.resize(a + 1, std::numeric_limits<double>::max());
+    m_last_move[a] = std::numeric_limits<double>::max();
+  }
+
+  // ------------------------------------------------------------------ flips
+  /// energy-decreasing flip test of the edge opposite v[t][i]
+  bool flip_improves(int t, int i) const { return flip_acceptable(t, i, -1e-12); }
+
+  /// flip test: new triangles valid, E_new < (1 + tol) E_old, quality guard
+  bool flip_acceptable(int t, int i, double tol) const
+  {
+    const Mesh& m = m_mesh;
+    const int t2 = m.n[t][i];
+    const int i2 = m.neighbor_index(t2, t);
+    const int a = m.v[t][i], b = m.v[t][next3(i)], c = m.v[t][prev3(i)], d = m.v[t2][i2];
+    const Local_triangle L1 = local(a, b, d), L2 = local(d, c, a);
+    // new triangles must be positively oriented and not degenerate
+    if(!(signed_volume<2>(L1.P) > m_area_floor) || !(signed_volume<2>(L2.P) > m_area_floor)) return false;
+    const Local_triangle L0 = local(t), L3 = local(t2);
+    const bool guard = m_opt.quality_guard > 0;
+    double q[4] = {1., 1., 1., 1.};
+    const double e_old = triangle_energy_quality(L0.P, L0.H, guard ? &q[0] : nullptr) +
+                         triangle_energy_quality(L3.P, L3.H, guard ? &q[1] : nullptr);
+    const double e_new = triangle_energy_quality(L1.P, L1.H, guard ? &q[2] : nullptr) +
+                         triangle_energy_quality(L2.P, L2.H, guard ? &q[3] : nullptr);
+    if(!(e_new < e_old * (1. + tol))) return false;
+    if(guard && std::min(q[2], q[3]) < std::min(std::min(q[0], q[1]), m_opt.quality_guard)) return false;
+    return m_geom.fold_free(m.point[a], m.point[b], m.point[d]) && m_geom.fold_free(m.point[d], m.point[c], m.point[a]);
+  }
+
+  /// flips until none applies; returns the number of flips. With only_moved, the candidates are
+  /// the edges of the triangles around the vertices moved, split in or kept by a collapse since
+  /// the previous flip pass (the only edges whose flip test can have changed); the list is reset.
+  std::size_t flip_pass(bool only_moved = false)
+  {
+    Mesh& m = m_mesh;
+    std::vector<std::pair<int, int>>& stack = m_flip_stack;
+    stack.clear();
+    if(!only_moved) {
+      for(int t = 0; t < int(m.v.size()); ++t)
+        if(m.alive[t])
+          for(int i = 0; i < 3; ++i)
+            if(m.n[t][i] > t && m.eseg[t][i] < 0) stack.emplace_back(t, i);
+    } else {
+      m_tri_stamp.resize(m.v.size(), 0);
+      ++m_stamp;
+      for(int a : m_moved) {
+        if(!m.vertex_alive(a)) continue;
+        m.star(a, m_star);
+        for(int t : m_star) {
+          if(t >= int(m_tri_stamp.size())) m_tri_stamp.resize(m.v.size(), 0);
+          if(m_tri_stamp[t] == m_stamp) continue;
+          m_tri_stamp[t] = m_stamp;
+          for(int i = 0; i < 3; ++i)
+            if(m.n[t][i] >= 0 && m.eseg[t][i] < 0) stack.emplace_back(t, i);
+        }
+      }
+    }
+    m_moved.clear();
+    std::size_t nf = 0;
+    const std::size_t cap = 50 * m.number_of_triangles() + 1000;
+    while(!stack.empty() && nf < cap) {
+      auto [t, i] = stack.back();
+      stack.pop_back();
+      if(!m.alive[t] || m.n[t][i] < 0 || m.eseg[t][i] >= 0) continue;
+      if(!flip_improves(t, i)) continue;
+      const int t2 = m.n[t][i];
+      if(!m.flip_is_topologically_valid(t, i)) continue;
+      m.flip(t, i);
+      ++nf;
+      for(int k = 0; k < 3; ++k) {
+        if(m.n[t][k] >= 0 && m.n[t][k] != t2 && m.eseg[t][k] < 0) stack.emplace_back(t, k);
+        if(m.n[t2][k] >= 0 && m.n[t2][k] != t && m.eseg[t2][k] < 0) stack.emplace_back(t2, k);
+      }
+      for(int k = 0; k < 3; ++k) { wake_vertex(m.v[t][k]); wake_vertex(m.v[t2][k]); }
+    }
+    m_stats.flips += nf;
+    return nf;
+  }
+
+  // ------------------------------------------------------------------ valence flips
+  void compute_valences()
+  {
+    Mesh& m = m_mesh;
+    m_valence.assign(m.point.size(), 0);
+    m_open.assign(m.point.size(), 0);
+    for(int t = 0; t < int(m.v.size()); ++t)
+      if(m.alive[t])
+        for(int i = 0; i < 3; ++i) {
+          if(m.n[t][i] < 0) m_open[m.v[t][next3(i)]] = m_open[m.v[t][prev3(i)]] = 1;
+          // count each edge once: interior edges from the smaller-index triangle, boundary edges always
+          if(m.n[t][i] >= 0 && m.n[t][i] < t) continue;
+          m_valence[m.v[t][next3(i)]]++;
+          m_valence[m.v[t][prev3(i)]]++;
+        }
+  }
+  int valence_target(int a) const
+  {
+    // regular valence: 6 for a closed star (inside, or on an interior constraint / feature
+    // curve), 4 on the border; corners have none
+    return m_mesh.kind[a] == CORNER_VERTEX ? -1 : (m_open[a] ? 4 : 6);
+  }
+  int valence_cost(int a, int val) const
+  {
+    const int tg = valence_target(a);
+    return tg < 0 ? 0 : (val - tg) * (val - tg);
+  }
+
+  /// flips that make the valences more regular (target 6 inside, 4 on the boundary) at a bounded
+  /// energy cost: E_new <= (1 + valence_tolerance) E_old, with the quality guard
+  std::size_t valence_flip_pass()
+  {
+    Mesh& m = m_mesh;
+    if(m_opt.valence_tolerance < 0) return 0;
+    compute_valences();
+    std::size_t nf = 0;
+    for(int t = 0; t < int(m.v.size()); ++t) {
+      if(!m.alive[t]) continue;
+      for(int i = 0; i < 3; ++i) {
+        const int t2 = m.n[t][i];
+        if(t2 < 0 || m.eseg[t][i] >= 0) continue;
+        const int i2 = m.neighbor_index(t2, t);
+        const int a = m.v[t][i], b = m.v[t][next3(i)], c = m.v[t][prev3(i)], d = m.v[t2][i2];
+        const int before = valence_cost(a, m_valence[a]) + valence_cost(d, m_valence[d]) +
+                           valence_cost(b, m_valence[b]) + valence_cost(c, m_valence[c]);
+        const int after = valence_cost(a, m_valence[a] + 1) + valence_cost(d, m_valence[d] + 1) +
+                          valence_cost(b, m_valence[b] - 1) + valence_cost(c, m_valence[c] - 1);
+        if(after >= before) continue;
+        if(m_valence[b] <= 3 || m_valence[c] <= 3) continue;
+        if(!flip_acceptable(t, i, m_opt.valence_tolerance)) continue;
+        if(!m.flip_is_topologically_valid(t, i)) continue;
+        m.flip(t, i);
+        m_valence[a]++; m_valence[d]++; m_valence[b]--; m_valence[c]--;
+        for(int k = 0; k < 3; ++k) { wake_vertex(m.v[t][k]); wake_vertex(m.v[t2][k]); }
+        m_moved.push_back(a);
+        ++nf;
+        break; // t changed
+      }
+    }
+    m_stats.flips += nf;
+    return nf;
+  }
+
+  // ------------------------------------------------------------------ worst-element post-pass
+  // (the 2D counterpart of the paper's sliver elimination, Section 3.4: run once at the end; it
+  // maximises the smallest quality locally and is not an energy descent)
+  double star_min_quality(int a, const Point& p, const Tensor& Mp) const
+  {
+    const Mesh& m = m_mesh;
+    double q = 1.;
+    for(int t : m_star) {
+      const int i = m.index_in(t, a);
+      const int b = m.v[t][next3(i)], c = m.v[t][prev3(i)];
+      const Local_triangle L = local(p, Mp, b, c);
+      if(!(signed_volume<2>(L.P) > m_area_floor)) return -1.;
+      if(!m_geom.fold_free(p, m.point[b], m.point[c])) return -1.;
+      q = std::min(q, triangle_quality(L.P, L.H));
+    }
+    return q;
+  }
+
+  bool improve_vertex_quality(int a)
+  {
+    Mesh& m = m_mesh;
+    if(m.kind[a] == CORNER_VERTEX) return false;
+    m.star(a, m_star);
+    const Point p0 = m.point[a];
+    double best = star_min_quality(a, p0, m.tensor[a]);
+    Point best_p = p0;
+    Tensor best_M = m.tensor[a];
+    double h = 0.;
+    for(int t : m_star) h += std::sqrt(std::abs(m.area(t)));
+    h /= double(std::max<std::size_t>(1, m_star.size()));
+    bool improved = false;
+    for(double step : {0.3, 0.1, 0.03, 0.01}) {
+      for(int k = 0; k < 8; ++k) {
+        const Vec<2> d(std::cos(k * M_PI / 4), std::sin(k * M_PI / 4));
+        Point p;
+        if(m.kind[a] == SEGMENT_VERTEX) {
+          if(k >= 2) break;
+          const auto& sg = m.segments[m.seg[a]];
+          const Point u = sg.tangent(best_p);
+          p = sg.project(Point(best_p + (k == 0 ? 1. : -1.) * step * h * u));
+        } else {
+          p = m_geom.displaced(m, a, best_p, Vec<2>(step * h * d));
+        }
+        const Tensor Mp = m_geom.metric_unchecked(p);
+        if(!m_geom.metric_ok(Mp)) continue;
+        const double q = star_min_quality(a, p, Mp);
+        if(q > best + 1e-9) { best = q; best_p = p; best_M = Mp; improved = true; }
+      }
+    }
+    if(improved) { m.point[a] = best_p; m.tensor[a] = best_M; }
+    return improved;
+  }
+
+  /// flips raising the smaller quality of the two triangles
+  bool quality_flip(int t, int i)
+  {
+    Mesh& m = m_mesh;
+    const int t2 = m.n[t][i];
+    if(t2 < 0 || m.eseg[t][i] >= 0) return false;
+    const int i2 = m.neighbor_index(t2, t);
+    const int a = m.v[t][i], b = m.v[t][next3(i)], c = m.v[t][prev3(i)], d = m.v[t2][i2];
+    const Local_triangle L1 = local(a, b, d), L2 = local(d, c, a);
+    if(!(signed_volume<2>(L1.P) > m_area_floor) || !(signed_volume<2>(L2.P) > m_area_floor)) return false;
+    const double q_old = std::min(quality(t), quality(t2));
+    const double q_new = std::min(triangle_quality(L1.P, L1.H), triangle_quality(L2.P, L2.H));
+    if(!(q_new > q_old + 1e-9)) return false;
+    if(!m_geom.fold_free(m.point[a], m.point[b], m.point[d]) || !m_geom.fold_free(m.point[d], m.point[c], m.point[a]))
+      return false;
+    if(!m.flip_is_topologically_valid(t, i)) return false;
+    m.flip(t, i);
+    return true;
+  }
+
+  std::size_t worst_element_pass(double q_target, int rounds = 4)
+  {
+    Mesh& m = m_mesh;
+    std::size_t changes = 0;
+    for(int r = 0; r < rounds; ++r) {
+      std::vector<int> bad;
+      for(int t = 0; t < int(m.v.size()); ++t)
+        if(m.alive[t] && quality(t) < q_target) bad.push_back(t);
+      if(bad.empty()) break;
+      std::size_t c0 = changes;
+      for(int t : bad) {
+        if(!m.alive[t] || quality(t) >= q_target) continue;
+        bool done = false;
+        for(int i = 0; i < 3 && !done; ++i) done = quality_flip(t, i);
+        if(done) { ++changes; continue; }
+        for(int k = 0; k < 3; ++k) if(improve_vertex_quality(m.v[t][k])) ++changes;
+      }
+      if(changes == c0) break;
+    }
+    return changes;
+  }
+
+  // ------------------------------------------------------------------ regularisation
+  /// find a triangle t and index i such that the edge opposite v[t][i] is (a, b)
+  bool find_edge(int a, int b, int& t_out, int& i_out)
+  {
+    if(!m_mesh.vertex_alive(a) || !m_mesh.vertex_alive(b)) return false;
+    m_mesh.star(a, m_star);
+    for(int t : m_star) {
+      const int ia = m_mesh.index_in(t, a);
+      if(m_mesh.v[t][next3(ia)] == b) { t_out = t; i_out = prev3(ia); return true; }
+      if(m_mesh.v[t][prev3(ia)] == b) { t_out = t; i_out = next3(ia); return true; }
+    }
+    return false;
+  }
+
+  /// the edges longer (longer = true) or shorter than `bound` in metric length, as
+  /// (length, (a, b)), longest first or shortest first: the regularisation's priority order
+  std::vector<std::pair<double, std::pair<int, int>>> edges_by_metric_length(double bound, bool longer) const
+  {
+    const Mesh& m = m_mesh;
+    std::vector<std::pair<double, std::pair<int, int>>> cand;
+    for(int t = 0; t < int(m.v.size()); ++t)
+      if(m.alive[t])
+        for(int i = 0; i < 3; ++i) {
+          const int a = m.v[t][next3(i)], b = m.v[t][prev3(i)];
+          if(m.n[t][i] >= 0 && a > b) continue; // each edge once
+          const double l = metric_edge_length(a, b);
+          if(longer ? l > bound : l < bound) cand.push_back({l, {a, b}});
+        }
+    std::sort(cand.begin(), cand.end(), [longer](const auto& x, const auto& y) {
+      return longer ? x.first > y.first : x.first < y.first;
+    });
+    return cand;
+  }
+
+  std::size_t split_pass()
+  {
+    Mesh& m = m_mesh;
+    const double Lmax = m_opt.edge_length_ratio * m_opt.target_edge_length;
+    const auto cand = edges_by_metric_length(Lmax, true);
+    std::size_t ns = 0;
+    for(const auto& c : cand) {
+      if(time_is_up()) break;
+      int t, i;
+      if(!find_edge(c.second.first, c.second.second, t, i)) continue;
+      const int a = c.second.first, b = c.second.second;
+      Point p = 0.5 * (m.point[a] + m.point[b]);
+      if(m.eseg[t][i] >= 0) p = m.segments[m.eseg[t][i]].project(p);
+      else p = m_geom.project_free(p);
+      const Tensor Mp = metric_at(p);
+      if constexpr(Geometry::checks_splits)
+        if(!split_is_valid(t, i, p, Mp)) continue;
+      const int nv = m.split_edge(t, i, p, Mp);
+      wake_vertex(nv); wake_vertex(a); wake_vertex(b);
+      m_moved.push_back(nv); // its star holds every changed triangle
+      ++ns;
+    }
+    m_stats.splits += ns;
+    return ns;
+  }
+
+  /// For a collapse of `removed` into `kept` at `target` (tensor Mt): checks the triangles of the
+  /// star of `v` (removed or kept) that do not contain the other end point, as they will be with
+  /// v at target: orientation above the area floor, no new edge longer than beta L (which also
+  /// prevents split/collapse cycles); lowers q_new to their smallest quality.
+  bool collapsed_star_is_valid(int v, int other, const Point& target, const Tensor& Mt, double& q_new)
+  {
+    Mesh& m = m_mesh;
+    const double Lmax = m_opt.edge_length_ratio * m_opt.target_edge_length;
+    m.star(v, m_star2);
+    for(int t : m_star2) {
+      if(m.index_in(t, other) >= 0) continue;
+      const int iv = m.index_in(t, v);
+      const int x = m.v[t][next3(iv)], y = m.v[t][prev3(iv)];
+      const Local_triangle L = local(target, Mt, x, y);
+      if(!(signed_volume<2>(L.P) > m_area_floor)) return false;
+      q_new = std::min(q_new, triangle_quality(L.P, L.H));
+      if(metric_length<N>(target, m.point[x], Mt, m.tensor[x]) > Lmax ||
+         metric_length<N>(target, m.point[y], Mt, m.tensor[y]) > Lmax) return false;
+      if(!m_geom.fold_free(target, m.point[x], m.point[y])) return false;
+      if(!m_geom.collapse_keeps_error(target, m.point[x], m.point[y])) return false;
+    }
+    return true;
+  }
+
+  /// try to collapse vertex `a` into vertex `b` (b kept at `target`); checks everything
+  bool try_collapse(int a, int b, const Point& target)
+  {
+    Mesh& m = m_mesh;
+    if(!m.collapse_is_topologically_valid(a, b, m_star, m_nbrs, m_nbrs2)) return false;
+    const Tensor Mt = metric_at(target);
+    double q_old = 1., q_new = 1.;
+    for(int v : {a, b}) {
+      m.star(v, m_star);
+      for(int t : m_star) q_old = std::min(q_old, quality(t));
+    }
+    if(!collapsed_star_is_valid(a, b, target, Mt, q_new)) return false;
+    if(target != m.point[b] && !collapsed_star_is_valid(b, a, target, Mt, q_new)) return false;
+    if(m_opt.quality_guard > 0 && q_new < std::min(q_old, m_opt.quality_guard)) return false;
+    m.collapse(a, b, target, Mt);
+    wake_vertex(b);
+    m_moved.push_back(b); // its star holds every changed triangle
+    m.neighbors(b, m_star, m_nbrs);
+    for(int x : m_nbrs) wake_vertex(x);
+    return true;
+  }
+
+  std::size_t collapse_pass()
+  {
+    Mesh& m = m_mesh;
+    const double Lmin = m_opt.target_edge_length / m_opt.edge_length_ratio;
+    const auto cand = edges_by_metric_length(Lmin, false);
+    std::size_t nc = 0;
+    for(const auto& c : cand) {
+      if(time_is_up()) break;
+      const int a = c.second.first, b = c.second.second;
+      int t, i;
+      if(!find_edge(a, b, t, i)) continue;
+      if(metric_edge_length(a, b) >= Lmin) continue; // changed since
+      const bool constrained = m.eseg[t][i] >= 0;
+      // candidate (removed, kept, position) triples
+      bool done = false;
+      auto allowed = [&](int r, int k) {
+        if(m.kind[r] == CORNER_VERTEX) return false;
+        if(m.kind[r] == SEGMENT_VERTEX) return constrained && m.eseg[t][i] == m.seg[r];
+        return true; // free vertex (interior)
+      };
+      if(m.kind[a] == FREE_VERTEX && m.kind[b] == FREE_VERTEX)
+        done = try_collapse(a, b, m_geom.project_free(Point(0.5 * (m.point[a] + m.point[b]))));
+      if(!done && allowed(a, b)) done = try_collapse(a, b, m.point[b]);
+      if(!done && allowed(b, a)) done = try_collapse(b, a, m.point[a]);
+      if(done) ++nc;
+    }
+    m_stats.collapses += nc;
+    return nc;
+  }
+
+  // ------------------------------------------------------------------ outer loop
+  bool time_is_up() const { return m_opt.time_limit > 0 && m_timer.time() >= m_opt.time_limit; }
+
+  Mesh_optimization_return_code run()
+  {
+    m_timer.start();
+    update_tensors();
+    flip_pass(); // the input mesh: every edge
+    m_moved.clear();
+    const int max_outer = m_opt.max_iterations > 0 ? m_opt.max_iterations : 1000;
+    Mesh_optimization_return_code rc = MAX_ITERATION_NUMBER_REACHED;
+    bool converged = false;
+    bool refine = m_opt.refine;
+    int quiet_iterations = 0;
+    for(int it = 1; it <= max_outer; ++it) {
+      Iteration_info info;
+      info.iteration = it;
+      std::size_t ns = 0, nc = 0;
+      if(refine) {
+        ns = split_pass();
+        nc = collapse_pass();
+        // split/collapse limit cycles (an edge split here, a nearby one collapsed back, forever):
+        // once the regularisation only touches a handful of edges for several iterations in a
+        // row, it is considered settled and stops
+        const std::size_t few = 2 + m_mesh.number_of_vertices() / 1000;
+        quiet_iterations = (ns + nc <= few) ? quiet_iterations + 1 : 0;
+        if(quiet_iterations >= 5) { refine = false; ns = nc = 0; }
+      }
+      valence_flip_pass();
+      const bool topo_changed = ns + nc > 0;
+      // relax + flip; while the regularisation still changes a lot, a few sweeps are enough
+      const int inner = (topo_changed && ns + nc > m_mesh.number_of_vertices() / 50)
+                          ? 3 : m_opt.max_inner_iterations;
+      const std::size_t flips0 = m_stats.flips, moves0 = m_stats.accepted_moves;
+      double conv = 0.;
+      bool frozen = false;
+      for(int k = 0; k < inner; ++k) {
+        if(time_is_up()) break;
+        const double ts = m_timer.time();
+        conv = relaxation_sweep();
+        m_stats.relaxation_seconds += m_timer.time() - ts;
+        const std::size_t nf = flip_pass(true);
+        if(m_order.empty() && nf == 0) { frozen = true; break; }
+        if(conv < m_opt.convergence && nf == 0) break;
+      }
+      ++m_stats.outer_iterations;
+      info.vertices = m_mesh.number_of_vertices();
+      info.triangles = m_mesh.number_of_triangles();
+      info.splits = ns; info.collapses = nc;
+      info.flips = m_stats.flips - flips0;
+      info.moves = m_stats.accepted_moves - moves0;
+      info.seconds = m_timer.time();
+      if(m_opt.visitor) { info.energy = total_energy(); m_opt.visitor(info); }
+      if(time_is_up()) { rc = TIME_LIMIT_REACHED; break; }
+      if(!topo_changed && (conv < m_opt.convergence || frozen)) {
+        converged = true;
+        rc = frozen ? ALL_VERTICES_FROZEN : CONVERGENCE_REACHED;
+        break;
+      }
+      if(!refine && (conv < m_opt.convergence || frozen)) {
+        converged = true;
+        rc = frozen ? ALL_VERTICES_FROZEN : CONVERGENCE_REACHED;
+        break;
+      }
+    }
+    (void)converged;
+    if(m_opt.worst_element_target > 0 && !time_is_up()) worst_element_pass(m_opt.worst_element_target);
+    m_stats.seconds = m_timer.time();
+    return rc;
+  }
+
+  const Optimizer_statistics& statistics() const { return m_stats; }
+
+  /// a split of edge (t, i) at p (projected on the domain) keeps every new triangle valid
+  bool split_is_valid(int t, int i, const Point& p, const Tensor& Mp) const
+  {
+    const Mesh& m = m_mesh;
+    const int b = m.v[t][next3(i)], c = m.v[t][prev3(i)];
+    auto ok = [&](int x, int y) {
+      const Local_triangle L = local(p, Mp, x, y);
+      return signed_volume<2>(L.P) > m_area_floor && m_geom.fold_free(p, m.point[x], m.point[y]);
+    };
+    if(!ok(m.v[t][i], b) || !ok(c, m.v[t][i])) return false;
+    const int t2 = m.n[t][i];
+    if(t2 >= 0) {
+      const int d = m.v[t2][m.neighbor_index(t2, t)];
+      if(!ok(d, c) || !ok(b, d)) return false;
+    }
+    return true;
+  }
+
+protected:
+  Mesh& m_mesh;
+  const Geometry& m_geom;
+  Optimizer_options m_opt;
+  double m_area_floor = 0.;
+  std::vector<double> m_last_move, m_moves;
+  std::vector<int> m_valence;
+  std::vector<char> m_open;
+  std::vector<Star_simplex<2>> m_star_simplices;
+  std::vector<int> m_moved, m_tri_stamp;
+  int m_stamp = 0;
+  std::vector<std::pair<int, int>> m_flip_stack;
+  std::vector<int> m_order, m_star, m_star2, m_nbrs, m_nbrs2;
+  Optimizer_statistics m_stats;
+  Real_timer m_timer;
+};
+
+/// the 2D driver: Triangle_optimizer over the planar adapter
+template <typename MetricField>
+struct Planar_geometry_holder
+{
+  explicit Planar_geometry_holder(const MetricField& m) : m_planar(m) {}
+  Planar_geometry_2<MetricField> m_planar;
+};
+
+template <typename MetricField>
+class Optimizer_2 : private Planar_geometry_holder<MetricField>,
+                    public Triangle_optimizer<Planar_geometry_2<MetricField>>
+{
+  typedef Planar_geometry_holder<MetricField> Holder;
+  typedef Triangle_optimizer<Planar_geometry_2<MetricField>> Base;
+public:
+  Optimizer_2(Triangle_mesh_2& m, const MetricField& metric, const Optimizer_options& o)
+    : Holder(metric), Base(m, Holder::m_planar, o) {}
+};
+
+} // namespace internal
+} // namespace LCT
+} // namespace CGAL
+
+#endif // CGAL_LCT_INTERNAL_TRIANGLE_OPTIMIZER_H
