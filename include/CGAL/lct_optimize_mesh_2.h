@@ -151,44 +151,17 @@ Mesh_optimization_return_code run_optimizer(Triangle_mesh_2& mesh, const MetricF
     return rc;
   }
   if(!o.refine) throw Invalid_input_error("number_of_vertices cannot be combined with relaxation_only");
-  Scaled_metric_field<MetricField> scaled(metric, 1.);
   const double est = estimate_vertex_count(mesh, metric, o.target_edge_length);
   if(!(est > 0)) throw Invalid_input_error("the metric integrates to zero over the domain");
-  scaled.set_scale(double(target_vertices) / est);
-  Mesh_optimization_return_code rc = MESH_OPTIMIZATION_UNKNOWN_ERROR;
-  Real_timer timer;
-  timer.start();
-  // the regularisation window [L/beta, beta L] has hysteresis: continuing from a mesh with a
-  // corrected scale barely changes the count, so each correction restarts from the initial mesh
-  const Triangle_mesh_2 initial = mesh;
-  Triangle_mesh_2 best;
-  double best_err = std::numeric_limits<double>::max();
-  for(int attempt = 0; attempt < 3; ++attempt) {
-    Optimizer_options oa = o;
-    if(o.time_limit > 0) {
-      oa.time_limit = o.time_limit - timer.time();
-      if(oa.time_limit <= 0) { rc = TIME_LIMIT_REACHED; break; }
-    }
-    if(attempt > 0) mesh = initial;
-    Optimizer_2<Scaled_metric_field<MetricField>> opt(mesh, scaled, oa);
-    const Mesh_optimization_return_code rca = opt.run();
-    const double nv = double(mesh.number_of_vertices());
-    const double err = (nv - double(target_vertices)) / double(target_vertices);
-    if(stats) {
-      if(attempt == 0) *stats = opt.statistics(); else *stats += opt.statistics();
-      stats->attempts = attempt + 1;
-    }
-    if(std::abs(err) < best_err) {
-      best_err = std::abs(err);
-      best = mesh;
-      rc = rca;
-      if(stats) stats->final_scale = scaled.scale();
-    }
-    if(std::abs(err) <= 0.04 || rca == TIME_LIMIT_REACHED) break;
-    scaled.set_scale(scaled.scale() * double(target_vertices) / nv);
-  }
-  mesh = best;
-  return rc;
+  return run_with_vertex_target(mesh, double(target_vertices) / est, o, target_vertices, stats,
+                                [&metric](Triangle_mesh_2& m, double scale, const Optimizer_options& oa,
+                                          Optimizer_statistics& st) {
+                                  const Scaled_metric_field<MetricField> scaled(metric, scale);
+                                  Optimizer_2<Scaled_metric_field<MetricField>> opt(m, scaled, oa);
+                                  const Mesh_optimization_return_code rc = opt.run();
+                                  st = opt.statistics();
+                                  return rc;
+                                });
 }
 
 } // namespace internal

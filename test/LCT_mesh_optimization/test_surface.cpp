@@ -1,7 +1,8 @@
-// Surface groundwork (issue #4): curvature tensors against closed forms (sphere, cylinder,
-// torus), and the tangent-plane relaxation through the generic core with projection.
+// Surfaces (issue #4): curvature tensors against closed forms (sphere, cylinder, torus), and the
+// tangent-plane relaxation of the shared triangle drivers through the surface adapter.
 #include <CGAL/LCT/internal/curvature_tensors.h>
-#include <CGAL/LCT/internal/Surface_relaxer.h>
+#include <CGAL/LCT/internal/Surface_geometry.h>
+#include <CGAL/LCT/internal/Surface_domain.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -164,20 +165,36 @@ TEST(SurfaceRelaxer_, RelaxesAJitteredSphereOnItsReference)
   for(auto& x : p) x = ref.project(x + P3(g(rng), g(rng), g(rng)));
   for(const auto& metric : {Uniform_3{Eigen::Matrix3d::Identity() * 400.},
                             Uniform_3{Eigen::Matrix3d::Identity() * 400. + 2000. * P3(0, 0, 1) * P3(0, 0, 1).transpose()}}) {
-    std::vector<P3> q = p;
-    Surface_relaxer<Uniform_3> r(q, f, metric, ref);
-    const double e0 = r.total_energy();
-    const double a0 = min_angle_deg(q, f);
-    r.relax(15);
-    EXPECT_LT(r.total_energy(), e0);
-    EXPECT_GT(r.accepted_moves(), 1000u);
+    Triangle_mesh<3> m;
+    build_surface_mesh(p, f, {}, {}, m);
+    const Surface_geometry<Uniform_3> geom(metric, ref, 0.);
+    Optimizer_options o;
+    o.refine = false;
+    o.worst_element_target = 0;
+    Triangle_optimizer<Surface_geometry<Uniform_3>> opt(m, geom, o);
+    opt.update_tensors();
+    const double e0 = opt.total_energy();
+    const double a0 = min_angle_deg(p, f);
+    double e_prev = e0;
+    for(int s = 0; s < 15; ++s) {
+      opt.relaxation_sweep();
+      const double e = opt.total_energy();
+      EXPECT_LE(e, e_prev * (1 + 1e-12)) << "energy rose in sweep " << s;
+      e_prev = e;
+    }
+    EXPECT_LT(opt.total_energy(), e0);
+    EXPECT_GT(opt.statistics().accepted_moves, 1000u);
+    std::vector<P3> q;
+    Faces qf;
+    export_surface_mesh(m, q, qf);
+    EXPECT_EQ(q.size(), p.size());
     for(const auto& x : q) EXPECT_LT((ref.project(x) - x).norm(), 1e-9) << "vertex off the reference";
-    for(const auto& t : f) {
+    for(const auto& t : qf) {
       const P3 n = (q[t[1]] - q[t[0]]).cross(q[t[2]] - q[t[0]]);
       EXPECT_GT(n.dot((q[t[0]] + q[t[1]] + q[t[2]]) / 3.), 0.) << "folded triangle";
     }
     if(metric.M(2, 2) == metric.M(0, 0)) {
-      const double a1 = min_angle_deg(q, f);
+      const double a1 = min_angle_deg(q, qf);
       std::printf("isotropic sphere: smallest angle %.1f -> %.1f deg\n", a0, a1);
       EXPECT_GT(a1, a0);
     }
@@ -193,8 +210,7 @@ TEST(SurfaceRelaxer_, BadInputIsRejected)
   EXPECT_THROW(Reference_surface(p, {}), CGAL::LCT::Invalid_input_error);
   EXPECT_THROW(Reference_surface(p, {{{0, 1, 999}}}), CGAL::LCT::Invalid_input_error);
   EXPECT_THROW(Reference_surface(p, {{{0, 0, 0}}}), CGAL::LCT::Invalid_input_error);
-  const Reference_surface ref(p, f);
-  const Uniform_3 m{Eigen::Matrix3d::Identity()};
+  Triangle_mesh<3> m;
   Faces bad = {{{0, 1, 999}}};
-  EXPECT_THROW((Surface_relaxer<Uniform_3>(p, bad, m, ref)), CGAL::LCT::Invalid_input_error);
+  EXPECT_THROW(build_surface_mesh(p, bad, {}, {}, m), CGAL::LCT::Invalid_input_error);
 }

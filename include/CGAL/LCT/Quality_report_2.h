@@ -128,6 +128,87 @@ double odt_triangle_error(const Simplex_points<2>& P, const Function& u)
 
 } // namespace internal
 
+namespace internal {
+
+/// The statistics of a triangle mesh from each triangle's 2D coordinates in its own plane (or in
+/// the plane) and its 2x2 simplex metric: `local(t, P, H)` fills them for triangle t.
+/// `vertex_tensors` give the anisotropy range.
+template <typename Local, typename Tensor>
+Quality_report_2 triangle_mesh_report(std::size_t nv, const std::vector<std::array<int, 3>>& tris,
+                                      const std::vector<Tensor>& vertex_tensors, const Local& local,
+                                      const std::function<double(const Simplex_points<2>&)>& odt_error = {})
+{
+  Quality_report_2 r;
+  r.vertices = nv;
+  r.triangles = tris.size();
+  r.anisotropy_min = 1e300; r.anisotropy_max = 0;
+  for(const Tensor& M : vertex_tensors) {
+    Eigen::SelfAdjointEigenSolver<Tensor> es(M);
+    const auto ev = es.eigenvalues();
+    // the two largest eigenvalues (a surface tensor is 0 along the normal)
+    const int d = int(ev.size());
+    const double an = std::sqrt(ev[d - 1] / ev[d - 2]);
+    r.anisotropy_min = std::min(r.anisotropy_min, an);
+    r.anisotropy_max = std::max(r.anisotropy_max, an);
+  }
+  std::vector<double> area(tris.size());
+  r.triangle_xi.resize(tris.size());
+  r.triangle_theta.resize(tris.size());
+  r.triangle_chi.resize(tris.size());
+  double sum_area = 0;
+  std::size_t below30 = 0;
+  for(std::size_t t = 0; t < tris.size(); ++t) {
+    Simplex_points<2> P;
+    Mat<2> H;
+    local(t, P, H);
+    double th;
+    r.triangle_xi[t] = triangle_quality(P, H, &th);
+    r.triangle_theta[t] = th;
+    if(th < 30.) ++below30;
+    area[t] = signed_volume<2>(P) * std::sqrt(std::max(0., H.determinant()));
+    sum_area += area[t];
+    r.lct_energy += simplex_energy<2>(P, H);
+    if(odt_error) {
+      const double e = odt_error(P);
+      r.odt_error += e;
+      r.odt_error_max = std::max(r.odt_error_max, e);
+    }
+  }
+  r.has_odt_error = bool(odt_error);
+  const double mean_area = tris.empty() ? 1. : sum_area / double(tris.size());
+  for(std::size_t t = 0; t < tris.size(); ++t) r.triangle_chi[t] = area[t] / mean_area;
+  r.xi = Quality_statistics::of(r.triangle_xi);
+  r.theta = Quality_statistics::of(r.triangle_theta);
+  r.chi = Quality_statistics::of(r.triangle_chi);
+  r.percent_theta_below_30 = tris.empty() ? 0. : 100. * double(below30) / double(tris.size());
+  if(!tris.empty())
+    r.worst_triangle = std::size_t(std::min_element(r.triangle_xi.begin(), r.triangle_xi.end()) - r.triangle_xi.begin());
+  // valence of interior vertices: boundary vertices are those on an edge used once
+  std::map<std::pair<int, int>, int> edge_count;
+  std::vector<int> valence(nv, 0);
+  for(const auto& t : tris)
+    for(int i = 0; i < 3; ++i) {
+      const int a = t[i], b = t[(i + 1) % 3];
+      edge_count[{std::min(a, b), std::max(a, b)}]++;
+    }
+  std::vector<char> on_boundary(nv, 0);
+  for(const auto& kv : edge_count) {
+    valence[kv.first.first]++;
+    valence[kv.first.second]++;
+    if(kv.second == 1) on_boundary[kv.first.first] = on_boundary[kv.first.second] = 1;
+  }
+  std::size_t interior = 0, six = 0;
+  for(std::size_t i = 0; i < nv; ++i)
+    if(!on_boundary[i] && valence[i] > 0) {
+      ++interior;
+      if(valence[i] == 6) ++six;
+    }
+  r.r6 = interior ? double(six) / double(interior) : 0.;
+  return r;
+}
+
+} // namespace internal
+
 /*!
   \ingroup PkgLCTRef
   Computes the quality report of a triangle mesh (counter-clockwise triangles, 0-based indices)
@@ -141,72 +222,17 @@ Quality_report_2 compute_quality_report_2(const std::vector<Eigen::Vector2d>& pt
                                           const std::function<double(const Eigen::Vector2d&)>& function = {})
 {
   using namespace internal;
-  Quality_report_2 r;
-  r.vertices = pts.size();
-  r.triangles = tris.size();
   std::vector<Mat<2>> M(pts.size());
-  r.anisotropy_min = 1e300; r.anisotropy_max = 0;
   for(std::size_t i = 0; i < pts.size(); ++i) {
     M[i] = metric(pts[i]);
     check_spd<2>(M[i], pts[i], "metric field");
-    Eigen::SelfAdjointEigenSolver<Mat<2>> es(M[i]);
-    const double an = std::sqrt(es.eigenvalues()[1] / es.eigenvalues()[0]);
-    r.anisotropy_min = std::min(r.anisotropy_min, an);
-    r.anisotropy_max = std::max(r.anisotropy_max, an);
   }
-  std::vector<double> area(tris.size());
-  r.triangle_xi.resize(tris.size());
-  r.triangle_theta.resize(tris.size());
-  r.triangle_chi.resize(tris.size());
-  double sum_area = 0;
-  std::size_t below30 = 0;
-  for(std::size_t t = 0; t < tris.size(); ++t) {
-    const Simplex_points<2> P = {{pts[tris[t][0]], pts[tris[t][1]], pts[tris[t][2]]}};
-    const Mat<2> H = (M[tris[t][0]] + M[tris[t][1]] + M[tris[t][2]]) / 3.;
-    double th;
-    r.triangle_xi[t] = triangle_quality(P, H, &th);
-    r.triangle_theta[t] = th;
-    if(th < 30.) ++below30;
-    area[t] = signed_volume<2>(P) * std::sqrt(H.determinant());
-    sum_area += area[t];
-    r.lct_energy += simplex_energy<2>(P, H);
-    if(function) {
-      const double e = odt_triangle_error(P, function);
-      r.odt_error += e;
-      r.odt_error_max = std::max(r.odt_error_max, e);
-    }
-  }
-  r.has_odt_error = bool(function);
-  const double mean_area = tris.empty() ? 1. : sum_area / double(tris.size());
-  for(std::size_t t = 0; t < tris.size(); ++t) r.triangle_chi[t] = area[t] / mean_area;
-  r.xi = Quality_statistics::of(r.triangle_xi);
-  r.theta = Quality_statistics::of(r.triangle_theta);
-  r.chi = Quality_statistics::of(r.triangle_chi);
-  r.percent_theta_below_30 = tris.empty() ? 0. : 100. * double(below30) / double(tris.size());
-  if(!tris.empty())
-    r.worst_triangle = std::size_t(std::min_element(r.triangle_xi.begin(), r.triangle_xi.end()) - r.triangle_xi.begin());
-  // valence of interior vertices: boundary vertices are those on an edge used once
-  std::map<std::pair<int, int>, int> edge_count;
-  std::vector<int> valence(pts.size(), 0);
-  for(const auto& t : tris)
-    for(int i = 0; i < 3; ++i) {
-      const int a = t[i], b = t[(i + 1) % 3];
-      edge_count[{std::min(a, b), std::max(a, b)}]++;
-    }
-  std::vector<char> on_boundary(pts.size(), 0);
-  for(const auto& kv : edge_count) {
-    valence[kv.first.first]++;
-    valence[kv.first.second]++;
-    if(kv.second == 1) on_boundary[kv.first.first] = on_boundary[kv.first.second] = 1;
-  }
-  std::size_t interior = 0, six = 0;
-  for(std::size_t i = 0; i < pts.size(); ++i)
-    if(!on_boundary[i] && valence[i] > 0) {
-      ++interior;
-      if(valence[i] == 6) ++six;
-    }
-  r.r6 = interior ? double(six) / double(interior) : 0.;
-  return r;
+  std::function<double(const Simplex_points<2>&)> odt;
+  if(function) odt = [&function](const Simplex_points<2>& P) { return odt_triangle_error(P, function); };
+  return triangle_mesh_report(pts.size(), tris, M, [&](std::size_t t, Simplex_points<2>& P, Mat<2>& H) {
+    P = {{pts[tris[t][0]], pts[tris[t][1]], pts[tris[t][2]]}};
+    H = (M[tris[t][0]] + M[tris[t][1]] + M[tris[t][2]]) / 3.;
+  }, odt);
 }
 
 } // namespace LCT

@@ -336,6 +336,26 @@ public:
     return m;
   }
 
+  /// Split triangle t = (a, b, c) at its interior point p into (a, b, m), (b, c, m), (c, a, m);
+  /// returns the new vertex m (free)
+  int split_face(int t, const Point& p, const Tensor& M)
+  {
+    const int a = v[t][0], b = v[t][1], c = v[t][2];
+    const int n0 = n[t][0], n1 = n[t][1], n2 = n[t][2];
+    const int s0 = eseg[t][0], s1 = eseg[t][1], s2 = eseg[t][2];
+    const int m = add_vertex(p, M, FREE_VERTEX, -1);
+    v[t] = {{a, b, m}};
+    const int t1 = add_triangle(b, c, m, ref[t]);
+    const int t2 = add_triangle(c, a, m, ref[t]);
+    n[t] = {{t1, t2, n2}};  eseg[t] = {{-1, -1, s2}};
+    n[t1] = {{t2, t, n0}};  eseg[t1] = {{-1, -1, s0}};
+    n[t2] = {{t, t1, n1}};  eseg[t2] = {{-1, -1, s1}};
+    fix_back_link(n0, t, t1);
+    fix_back_link(n1, t, t2);
+    vtri[a] = t; vtri[b] = t; vtri[m] = t; vtri[c] = t1;
+    return m;
+  }
+
   /// Link condition for collapsing edge (a, b): the common neighbours of a and b are exactly the
   /// apexes of the triangles incident to the edge, and no other degeneracy appears.
   bool collapse_is_topologically_valid(int a, int b, std::vector<int>& sbuf,

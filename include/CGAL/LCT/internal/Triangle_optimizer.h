@@ -71,6 +71,8 @@ struct Optimizer_options
   int max_inner_iterations = 100;  // relaxation+flip sweeps per outer iteration (final phase)
   double worst_element_target = 0.7; // post-pass on triangles with xi below it; 0 disables
   double valence_tolerance = 1.0;  // valence flips may raise the pair energy by this fraction; < 0 disables
+  bool protect_constraints = false; // constrained edges are never split or collapsed
+  int max_regularisation_iterations = 200; // outer iterations with split/collapse
   std::function<void(const Iteration_info&)> visitor;
 };
 
@@ -126,6 +128,9 @@ struct Planar_geometry_2
   bool fold_free(const Point&, const Point&, const Point&) const { return true; }
   Point project_free(const Point& p) const { return p; }
   bool collapse_keeps_error(const Point&, const Point&, const Point&) const { return true; }
+  bool has_error_control() const { return false; }
+  template <typename Fan> bool covered_by(const Point&, const Fan&) const { return true; }
+  bool beyond_tolerance(const Point&) const { return false; }
   /// the domain's measure scale for the area floor: the bounding-box area
   double area_scale(const Mesh& m) const
   {
@@ -556,6 +561,7 @@ public:
       if(time_is_up()) break;
       int t, i;
       if(!find_edge(c.second.first, c.second.second, t, i)) continue;
+      if(m_opt.protect_constraints && m.eseg[t][i] >= 0) continue;
       const int a = c.second.first, b = c.second.second;
       Point p = 0.5 * (m.point[a] + m.point[b]);
       if(m.eseg[t][i] >= 0) p = m.segments[m.eseg[t][i]].project(p);
@@ -566,6 +572,58 @@ public:
       const int nv = m.split_edge(t, i, p, Mp);
       wake_vertex(nv); wake_vertex(a); wake_vertex(b);
       m_moved.push_back(nv); // its star holds every changed triangle
+      ++ns;
+    }
+    m_stats.splits += ns;
+    return ns;
+  }
+
+  /// geometric error control (Section 3.4, surfaces): splits every edge whose midpoint and every
+  /// triangle whose centre is farther than the tolerance from the reference, inserting the
+  /// projected point (kept only if no triangle degenerates or folds)
+  std::size_t error_split_pass()
+  {
+    Mesh& m = m_mesh;
+    if(!m_geom.has_error_control()) return 0;
+    std::size_t ns = 0;
+    std::vector<std::pair<int, int>> edges;
+    for(int t = 0; t < int(m.v.size()); ++t)
+      if(m.alive[t])
+        for(int i = 0; i < 3; ++i) {
+          const int a = m.v[t][next3(i)], b = m.v[t][prev3(i)];
+          if(m.n[t][i] >= 0 && a > b) continue;
+          if(m.eseg[t][i] >= 0) continue; // feature edges follow their curve
+          if(m_geom.beyond_tolerance(Point(0.5 * (m.point[a] + m.point[b])))) edges.emplace_back(a, b);
+        }
+    for(const auto& e : edges) {
+      if(time_is_up()) break;
+      int t, i;
+      if(!find_edge(e.first, e.second, t, i) || m.eseg[t][i] >= 0) continue;
+      const Point p = m_geom.project_free(Point(0.5 * (m.point[e.first] + m.point[e.second])));
+      const Tensor Mp = metric_at(p);
+      if(!split_is_valid(t, i, p, Mp)) continue;
+      const int nv = m.split_edge(t, i, p, Mp);
+      wake_vertex(nv); wake_vertex(e.first); wake_vertex(e.second);
+      m_moved.push_back(nv);
+      ++ns;
+    }
+    const int nt = int(m.v.size());
+    for(int t = 0; t < nt; ++t) {
+      if(!m.alive[t] || time_is_up()) continue;
+      const Point c = (m.point[m.v[t][0]] + m.point[m.v[t][1]] + m.point[m.v[t][2]]) / 3.;
+      if(!m_geom.beyond_tolerance(c)) continue;
+      const Point p = m_geom.project_free(c);
+      const Tensor Mp = metric_at(p);
+      bool ok = true;
+      for(int i = 0; i < 3 && ok; ++i) {
+        const int x = m.v[t][i], y = m.v[t][next3(i)];
+        const Local_triangle L = local(p, Mp, x, y);
+        ok = signed_volume<2>(L.P) > m_area_floor && m_geom.fold_free(p, m.point[x], m.point[y]);
+      }
+      if(!ok) continue;
+      const int nv = m.split_face(t, p, Mp);
+      wake_vertex(nv);
+      m_moved.push_back(nv);
       ++ns;
     }
     m_stats.splits += ns;
@@ -610,6 +668,22 @@ public:
     if(!collapsed_star_is_valid(a, b, target, Mt, q_new)) return false;
     if(target != m.point[b] && !collapsed_star_is_valid(b, a, target, Mt, q_new)) return false;
     if(m_opt.quality_guard > 0 && q_new < std::min(q_old, m_opt.quality_guard)) return false;
+    if(m_geom.has_error_control()) {
+      // the removed point(s) must stay within the tolerance of the new fan (otherwise the collapse
+      // undoes an error split, and the two passes cycle)
+      std::vector<std::array<Point, 3>> fan;
+      for(int v : {a, b}) {
+        const int other = v == a ? b : a;
+        m.star(v, m_star2);
+        for(int t : m_star2) {
+          if(m.index_in(t, other) >= 0) continue;
+          const int iv = m.index_in(t, v);
+          fan.push_back({{target, m.point[m.v[t][next3(iv)]], m.point[m.v[t][prev3(iv)]]}});
+        }
+      }
+      if(!m_geom.covered_by(m.point[a], fan)) return false;
+      if(target != m.point[b] && !m_geom.covered_by(m.point[b], fan)) return false;
+    }
     m.collapse(a, b, target, Mt);
     wake_vertex(b);
     m_moved.push_back(b); // its star holds every changed triangle
@@ -631,6 +705,7 @@ public:
       if(!find_edge(a, b, t, i)) continue;
       if(metric_edge_length(a, b) >= Lmin) continue; // changed since
       const bool constrained = m.eseg[t][i] >= 0;
+      if(constrained && m_opt.protect_constraints) continue;
       // candidate (removed, kept, position) triples
       bool done = false;
       auto allowed = [&](int r, int k) {
@@ -668,6 +743,7 @@ public:
       std::size_t ns = 0, nc = 0;
       if(refine) {
         ns = split_pass();
+        ns += error_split_pass();
         nc = collapse_pass();
         // split/collapse limit cycles (an edge split here, a nearby one collapsed back, forever):
         // once the regularisation only touches a handful of edges for several iterations in a
@@ -675,6 +751,9 @@ public:
         const std::size_t few = 2 + m_mesh.number_of_vertices() / 1000;
         quiet_iterations = (ns + nc <= few) ? quiet_iterations + 1 : 0;
         if(quiet_iterations >= 5) { refine = false; ns = nc = 0; }
+        // a hard cap on the regularisation (limit cycles the quiet rule does not catch); the
+        // remaining iterations are pure relaxation
+        if(it >= m_opt.max_regularisation_iterations) refine = false;
       }
       valence_flip_pass();
       const bool topo_changed = ns + nc > 0;
@@ -755,6 +834,51 @@ protected:
   Optimizer_statistics m_stats;
   Real_timer m_timer;
 };
+
+/// Vertex-count targeting shared by every domain: `run(mesh, scale, options, stats)` optimises
+/// `mesh` for the metric scaled by `scale` (the vertex count grows like the scale for a triangle
+/// mesh). Starting from `scale0`, the scale is corrected from the measured count until within 4%
+/// of `target_vertices` (at most three runs, each from the initial mesh: the regularisation
+/// window has hysteresis; the closest result is kept). `stats` is summed over the runs.
+template <typename Mesh, typename Run>
+Mesh_optimization_return_code run_with_vertex_target(Mesh& mesh, double scale0, const Optimizer_options& o,
+                                                     std::size_t target_vertices, Optimizer_statistics* stats,
+                                                     const Run& run)
+{
+  Mesh_optimization_return_code rc = MESH_OPTIMIZATION_UNKNOWN_ERROR;
+  Real_timer timer;
+  timer.start();
+  const Mesh initial = mesh;
+  Mesh best;
+  double best_err = std::numeric_limits<double>::max();
+  double scale = scale0;
+  for(int attempt = 0; attempt < 3; ++attempt) {
+    Optimizer_options oa = o;
+    if(o.time_limit > 0) {
+      oa.time_limit = o.time_limit - timer.time();
+      if(oa.time_limit <= 0) { rc = TIME_LIMIT_REACHED; break; }
+    }
+    if(attempt > 0) mesh = initial;
+    Optimizer_statistics st;
+    const Mesh_optimization_return_code rca = run(mesh, scale, oa, st);
+    const double nv = double(mesh.number_of_vertices());
+    const double err = (nv - double(target_vertices)) / double(target_vertices);
+    if(stats) {
+      if(attempt == 0) *stats = st; else *stats += st;
+      stats->attempts = attempt + 1;
+    }
+    if(std::abs(err) < best_err) {
+      best_err = std::abs(err);
+      best = mesh;
+      rc = rca;
+      if(stats) stats->final_scale = scale;
+    }
+    if(std::abs(err) <= 0.04 || rca == TIME_LIMIT_REACHED) break;
+    scale *= double(target_vertices) / nv;
+  }
+  mesh = best;
+  return rc;
+}
 
 /// the 2D driver: Triangle_optimizer over the planar adapter
 template <typename MetricField>

@@ -1,0 +1,185 @@
+// Copyright (c) 2026 LCT_mesh_optimization contributors. All rights reserved.
+// This file is part of the LCT_mesh_optimization package for CGAL.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s)     : LCT_mesh_optimization contributors
+#ifndef CGAL_LCT_INTERNAL_SURFACE_DOMAIN_H
+#define CGAL_LCT_INTERNAL_SURFACE_DOMAIN_H
+
+// Surface working mesh from arrays: validation (indices, degenerate faces, non-manifold edges and
+// vertices, orientation), sharp-edge detection, feature curves (chains of feature edges between
+// corners; border edges of an open surface are features too) and export.
+
+#include <CGAL/LCT/internal/Triangle_mesh.h>
+#include <CGAL/LCT/Exceptions.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace LCT {
+namespace internal {
+
+typedef std::pair<int, int> Edge_key;
+inline Edge_key edge_key(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
+
+/// validation of a triangle soup meant as a surface; throws Invalid_input_error naming the problem
+inline void validate_surface(const std::vector<Vec<3>>& p, const std::vector<std::array<int, 3>>& f)
+{
+  if(p.empty() || f.empty()) throw Invalid_input_error("empty surface: no vertex or no triangle");
+  for(std::size_t i = 0; i < p.size(); ++i)
+    if(!p[i].allFinite()) throw Invalid_input_error("vertex " + std::to_string(i) + " has a non-finite coordinate");
+  Vec<3> lo = p[0], hi = p[0];
+  for(const auto& x : p) { lo = lo.cwiseMin(x); hi = hi.cwiseMax(x); }
+  const double diag = (hi - lo).norm();
+  for(std::size_t t = 0; t < f.size(); ++t) {
+    for(int k = 0; k < 3; ++k)
+      if(f[t][k] < 0 || f[t][k] >= int(p.size()))
+        throw Invalid_input_error("face " + std::to_string(t) + " has a vertex index out of range");
+    if(f[t][0] == f[t][1] || f[t][1] == f[t][2] || f[t][0] == f[t][2])
+      throw Invalid_input_error("face " + std::to_string(t) + " repeats a vertex");
+    const double a = (p[f[t][1]] - p[f[t][0]]).cross(p[f[t][2]] - p[f[t][0]]).norm();
+    if(!(a > 1e-14 * diag * diag)) throw Invalid_input_error("face " + std::to_string(t) + " is degenerate (zero area)");
+  }
+}
+
+/// edges whose two face normals make an angle of at least `angle_deg` (CGAL's detect_sharp_edges
+/// convention), plus border edges
+inline std::set<Edge_key> detect_feature_edges(const std::vector<Vec<3>>& p, const std::vector<std::array<int, 3>>& f,
+                                               double angle_deg)
+{
+  std::map<Edge_key, std::vector<int>> ef;
+  for(int t = 0; t < int(f.size()); ++t)
+    for(int k = 0; k < 3; ++k) ef[edge_key(f[t][k], f[t][(k + 1) % 3])].push_back(t);
+  auto normal = [&](int t) { return Vec<3>((p[f[t][1]] - p[f[t][0]]).cross(p[f[t][2]] - p[f[t][0]]).normalized()); };
+  const double c = std::cos(angle_deg * M_PI / 180.);
+  std::set<Edge_key> out;
+  for(const auto& kv : ef) {
+    if(kv.second.size() == 1) { out.insert(kv.first); continue; }
+    if(kv.second.size() == 2 && angle_deg > 0 && angle_deg < 180 && normal(kv.second[0]).dot(normal(kv.second[1])) <= c)
+      out.insert(kv.first);
+  }
+  return out;
+}
+
+/// Builds the surface working mesh. `features`: edges that are feature curves (border edges are
+/// added); `fixed`: vertices that may not move (corners). Feature edges are chained into curves
+/// between corners (vertices with other than two feature edges); vertices inside a chain slide
+/// along its polyline.
+inline void build_surface_mesh(const std::vector<Vec<3>>& p, const std::vector<std::array<int, 3>>& f,
+                               std::set<Edge_key> features, const std::vector<char>& fixed, Triangle_mesh<3>& m)
+{
+  validate_surface(p, f);
+  m = Triangle_mesh<3>();
+  const int nv = int(p.size());
+  m.point = p;
+  m.tensor.assign(nv, Mat<3>::Zero());
+  m.kind.assign(nv, FREE_VERTEX);
+  m.seg.assign(nv, -1);
+  m.vtri.assign(nv, -1);
+  for(const auto& t : f) {
+    m.v.push_back(t);
+    m.n.push_back({{-1, -1, -1}});
+    m.eseg.push_back({{-1, -1, -1}});
+    m.ref.push_back(0);
+    m.alive.push_back(1);
+  }
+  m.n_live_triangles = f.size();
+  m.build_adjacency(); // throws on non-manifold edges and inconsistent orientation
+  std::vector<int> incident(nv, 0);
+  for(const auto& t : f) for(int k = 0; k < 3; ++k) incident[t[k]]++;
+  std::size_t live = 0;
+  std::vector<int> star;
+  for(int a = 0; a < nv; ++a) {
+    if(incident[a] == 0) { m.vtri[a] = -1; m.free_vertices.push_back(a); continue; } // isolated: dropped
+    ++live;
+    m.star(a, star);
+    if(int(star.size()) != incident[a])
+      throw Invalid_input_error("non-manifold vertex " + std::to_string(a) + ": its triangles do not form one fan");
+  }
+  m.n_live_vertices = live;
+  // border edges are features
+  for(int t = 0; t < int(f.size()); ++t)
+    for(int i = 0; i < 3; ++i)
+      if(m.n[t][i] < 0) features.insert(edge_key(m.v[t][next3(i)], m.v[t][prev3(i)]));
+  // chain the feature edges into curves
+  std::vector<std::vector<int>> fadj(nv);
+  for(const auto& e : features) {
+    if(e.first < 0 || e.second >= nv) throw Invalid_input_error("constrained edge with a vertex index out of range");
+    fadj[e.first].push_back(e.second);
+    fadj[e.second].push_back(e.first);
+  }
+  std::vector<char> corner(nv, 0);
+  for(int a = 0; a < nv; ++a)
+    if(!fadj[a].empty() && (fadj[a].size() != 2 || (a < int(fixed.size()) && fixed[a]))) corner[a] = 1;
+  std::map<Edge_key, int> curve_of;
+  auto walk = [&](int start, int next) {
+    const int id = int(m.segments.size());
+    Polyline_curve_3 c;
+    c.pts.push_back(p[start]);
+    int prev = start, cur = next;
+    curve_of[edge_key(prev, cur)] = id;
+    c.pts.push_back(p[cur]);
+    while(!corner[cur] && cur != start) {
+      const int nx = fadj[cur][0] == prev ? fadj[cur][1] : fadj[cur][0];
+      prev = cur;
+      cur = nx;
+      if(curve_of.count(edge_key(prev, cur))) break;
+      curve_of[edge_key(prev, cur)] = id;
+      c.pts.push_back(p[cur]);
+    }
+    m.segments.push_back(c);
+  };
+  for(int a = 0; a < nv; ++a)
+    if(corner[a])
+      for(int b : fadj[a])
+        if(!curve_of.count(edge_key(a, b))) walk(a, b);
+  for(int a = 0; a < nv; ++a) // closed loops without a corner
+    for(int b : fadj[a])
+      if(!curve_of.count(edge_key(a, b))) walk(a, b);
+  for(int t = 0; t < int(f.size()); ++t)
+    for(int i = 0; i < 3; ++i) {
+      const auto it = curve_of.find(edge_key(m.v[t][next3(i)], m.v[t][prev3(i)]));
+      if(it != curve_of.end()) m.eseg[t][i] = it->second;
+    }
+  m.classify_vertices();
+  for(int a = 0; a < nv; ++a)
+    if(a < int(fixed.size()) && fixed[a] && m.vertex_alive(a)) { m.kind[a] = CORNER_VERTEX; m.seg[a] = -1; }
+}
+
+/// the live mesh as compact arrays; feature edges as index pairs of the output
+inline void export_surface_mesh(const Triangle_mesh<3>& m, std::vector<Vec<3>>& pts, std::vector<std::array<int, 3>>& tris,
+                                std::vector<Edge_key>* features = nullptr, std::vector<Mat<3>>* tensors = nullptr)
+{
+  std::vector<int> id(m.point.size(), -1);
+  pts.clear();
+  tris.clear();
+  if(tensors) tensors->clear();
+  for(int i = 0; i < int(m.point.size()); ++i)
+    if(m.vertex_alive(i)) {
+      id[i] = int(pts.size());
+      pts.push_back(m.point[i]);
+      if(tensors) tensors->push_back(m.tensor[i]);
+    }
+  for(int t = 0; t < int(m.v.size()); ++t)
+    if(m.alive[t]) tris.push_back({{id[m.v[t][0]], id[m.v[t][1]], id[m.v[t][2]]}});
+  if(features) {
+    features->clear();
+    for(int t = 0; t < int(m.v.size()); ++t)
+      if(m.alive[t])
+        for(int i = 0; i < 3; ++i)
+          if(m.eseg[t][i] >= 0) {
+            const int a = id[m.v[t][next3(i)]], b = id[m.v[t][prev3(i)]];
+            if(m.n[t][i] < 0 || a < b) features->push_back(edge_key(a, b));
+          }
+  }
+}
+
+} // namespace internal
+} // namespace LCT
+} // namespace CGAL
+
+#endif // CGAL_LCT_INTERNAL_SURFACE_DOMAIN_H

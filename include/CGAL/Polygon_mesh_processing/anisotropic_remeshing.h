@@ -1,0 +1,379 @@
+// Copyright (c) 2026 LCT_mesh_optimization contributors. All rights reserved.
+// This file is part of the LCT_mesh_optimization package for CGAL.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s)     : LCT_mesh_optimization contributors
+#ifndef CGAL_POLYGON_MESH_PROCESSING_ANISOTROPIC_REMESHING_H
+#define CGAL_POLYGON_MESH_PROCESSING_ANISOTROPIC_REMESHING_H
+
+// Anisotropic surface remeshing by LCT (Fu et al. 2014, Sections 3.3, 3.4 and 4.2): the same
+// drivers as the 2D mesher (Triangle_optimizer.h) over the surface adapter (Surface_geometry.h).
+
+#include <CGAL/lct_optimize_mesh_2.h> // options_from_np, Null_visitor
+#include <CGAL/LCT/Curvature_metric_field_3.h>
+#include <CGAL/LCT/Named_function_parameters.h>
+#include <CGAL/LCT/Scaled_metric_field.h>
+#include <CGAL/LCT/internal/Surface_domain.h>
+#include <CGAL/LCT/internal/Surface_geometry.h>
+#include <CGAL/LCT/internal/Triangle_optimizer.h>
+#include <CGAL/Mesh_optimization_return_code.h>
+
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Surface_mesh_simplification/edge_collapse.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/LindstromTurk_cost.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/LindstromTurk_placement.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Constrained_placement.h>
+
+#include <iterator>
+#include <set>
+#include <type_traits>
+#include <unordered_map>
+#include <vector>
+
+namespace CGAL {
+namespace LCT {
+namespace internal {
+
+template <typename M, typename = void> struct Has_reference : std::false_type {};
+template <typename M>
+struct Has_reference<M, decltype(void(std::declval<const M&>().reference()))> : std::true_type {};
+
+template <typename G, typename = void> struct Has_clear_keeping_maps : std::false_type {};
+template <typename G>
+struct Has_clear_keeping_maps<G, decltype(void(std::declval<G&>().clear_without_removing_property_maps()))> : std::true_type {};
+
+/// estimated vertex count of a unit mesh of the reference surface for `metric` (tangent metric
+/// at each reference triangle's centre): (number of unit equilateral triangles) / 2
+template <typename MetricField>
+double estimate_surface_vertex_count(const Reference_surface& ref, const MetricField& metric, double L = 1.)
+{
+  double I = 0.;
+  for(const auto& f : ref.faces()) {
+    const Vec<3> a = ref.points()[f[0]], b = ref.points()[f[1]], c = ref.points()[f[2]];
+    const Local_triangle T = surface_local_triangle(a, b, c, Mat<3>(metric((a + b + c) / 3.)));
+    I += std::abs(signed_volume<2>(T.P)) * std::sqrt(std::max(0., T.H.determinant()));
+  }
+  return I / (std::sqrt(3.) / 4. * L * L) / 2.;
+}
+
+/// statistics of a surface remeshing run
+struct Surface_remeshing_statistics : Optimizer_statistics
+{
+  std::size_t input_vertices = 0, initial_vertices = 0;
+  double simplification_seconds = 0.;
+};
+
+/// The array-level pipeline. `features` (in: feature edges of the input as vertex pairs; out: of
+/// the result), `fixed` (vertices that never move; by index of the input). The reference
+/// provides the projection; `tolerance` is absolute (0: no error control).
+template <typename MetricField>
+Mesh_optimization_return_code remesh_surface_arrays(std::vector<Vec<3>>& points, std::vector<std::array<int, 3>>& faces,
+                                                    std::vector<Edge_key>& features, const std::vector<char>& fixed,
+                                                    const MetricField& metric, const Reference_surface& reference,
+                                                    double tolerance, const Optimizer_options& o,
+                                                    std::size_t target_vertices, Optimizer_statistics* stats)
+{
+  Triangle_mesh<3> m;
+  build_surface_mesh(points, faces, std::set<Edge_key>(features.begin(), features.end()), fixed, m);
+  Mesh_optimization_return_code rc;
+  if(!o.refine) {
+    // pure relaxation: the metric is scaled so that the mesh is a unit mesh for it (the vertex
+    // count of a unit mesh equals the current count), which makes the convergence and freeze
+    // bounds, given in metric lengths, meaningful whatever the scale of the input metric
+    const double est = estimate_surface_vertex_count(reference, metric, o.target_edge_length);
+    if(!(est > 0)) throw Invalid_input_error("the metric integrates to zero over the surface");
+    const Scaled_metric_field<MetricField> scaled(metric, double(m.number_of_vertices()) / est);
+    const Surface_geometry<Scaled_metric_field<MetricField>> geom(scaled, reference, tolerance);
+    Triangle_optimizer<Surface_geometry<Scaled_metric_field<MetricField>>> opt(m, geom, o);
+    rc = opt.run();
+    if(stats) { *stats = opt.statistics(); stats->final_scale = scaled.scale(); }
+  } else if(target_vertices == 0) {
+    const Surface_geometry<MetricField> geom(metric, reference, tolerance);
+    Triangle_optimizer<Surface_geometry<MetricField>> opt(m, geom, o);
+    rc = opt.run();
+    if(stats) *stats = opt.statistics();
+  } else {
+    const double est = estimate_surface_vertex_count(reference, metric, o.target_edge_length);
+    if(!(est > 0)) throw Invalid_input_error("the metric integrates to zero over the surface");
+    rc = run_with_vertex_target(m, double(target_vertices) / est, o, target_vertices, stats,
+                                [&](Triangle_mesh<3>& mm, double scale, const Optimizer_options& oa, Optimizer_statistics& st) {
+                                  const Scaled_metric_field<MetricField> scaled(metric, scale);
+                                  const Surface_geometry<Scaled_metric_field<MetricField>> geom(scaled, reference, tolerance);
+                                  Triangle_optimizer<Surface_geometry<Scaled_metric_field<MetricField>>> opt(mm, geom, oa);
+                                  const Mesh_optimization_return_code r = opt.run();
+                                  st = opt.statistics();
+                                  return r;
+                                });
+  }
+  export_surface_mesh(m, points, faces, &features);
+  return rc;
+}
+
+/// simplification of a surface to about `target` vertices by CGAL's edge collapse
+/// (Lindstrom-Turk), feature edges constrained (never collapsed, their vertices kept)
+inline void simplify_surface(std::vector<Vec<3>>& points, std::vector<std::array<int, 3>>& faces,
+                             std::vector<Edge_key>& features, std::vector<char>& fixed, std::size_t target)
+{
+  typedef CGAL::Simple_cartesian<double> SK;
+  typedef CGAL::Surface_mesh<SK::Point_3> SM;
+  typedef SM::Vertex_index VI;
+  namespace SMS = CGAL::Surface_mesh_simplification;
+  SM sm;
+  std::vector<VI> vid;
+  for(const auto& p : points) vid.push_back(sm.add_vertex(SK::Point_3(p[0], p[1], p[2])));
+  for(const auto& f : faces)
+    if(sm.add_face(vid[f[0]], vid[f[1]], vid[f[2]]) == SM::null_face())
+      throw Invalid_input_error("the surface cannot be simplified: it is not an oriented 2-manifold");
+  auto ecm = sm.add_property_map<SM::Edge_index, bool>("e:lct_constrained", false).first;
+  for(const auto& e : features) {
+    const auto h = sm.halfedge(vid[e.first], vid[e.second]);
+    if(h != SM::null_halfedge()) put(ecm, sm.edge(h), true);
+  }
+  auto vfix = sm.add_property_map<SM::Vertex_index, bool>("v:lct_fixed", false).first;
+  for(std::size_t i = 0; i < fixed.size() && i < vid.size(); ++i) vfix[vid[i]] = fixed[i] != 0;
+  // closed triangle mesh: E = 3 (V - chi); chi = V - E + F
+  const long chi = long(sm.number_of_vertices()) - long(sm.number_of_edges()) + long(sm.number_of_faces());
+  const long E_target = std::max(6L, 3L * (long(target) - chi));
+  SMS::Count_stop_predicate<SM> stop(std::size_t(E_target) + 1);
+  typedef SMS::Constrained_placement<SMS::LindstromTurk_placement<SM>, decltype(ecm)> Placement;
+  SMS::edge_collapse(sm, stop, CGAL::parameters::edge_is_constrained_map(ecm).get_placement(Placement(ecm)));
+  std::unordered_map<VI, int> id;
+  points.clear();
+  faces.clear();
+  std::vector<char> fx;
+  for(VI v : sm.vertices()) {
+    id[v] = int(points.size());
+    const auto& q = sm.point(v);
+    points.emplace_back(q.x(), q.y(), q.z());
+    fx.push_back(vfix[v] ? 1 : 0);
+  }
+  for(auto f : sm.faces()) {
+    std::array<int, 3> t;
+    int k = 0;
+    for(VI v : vertices_around_face(sm.halfedge(f), sm)) t[k++] = id[v];
+    faces.push_back(t);
+  }
+  features.clear();
+  for(auto e : sm.edges())
+    if(ecm[e]) features.push_back(edge_key(id[sm.vertex(e, 0)], id[sm.vertex(e, 1)]));
+  fixed.swap(fx);
+}
+
+} // namespace internal
+
+/*!
+  \ingroup PkgLCTRef
+  Anisotropic remeshing of a triangle surface given as arrays (0-based, consistently oriented).
+  `feature_edges` (vertex pairs) are kept as chains of edges along which vertices slide, on return
+  the feature edges of the result; `fixed_vertices` never move. `metric` maps a point of
+  \f$ \mathbb{R}^3 \f$ to a symmetric 3x3 tensor positive definite on the tangent planes;
+  `reference` is the surface every vertex is projected onto. Named parameters: as
+  `CGAL::Polygon_mesh_processing::anisotropic_remeshing()` (those about property maps aside).
+*/
+template <typename MetricField, typename NP = CGAL::parameters::Default_named_parameters>
+Mesh_optimization_return_code remesh_surface(std::vector<Eigen::Vector3d>& points, std::vector<std::array<int, 3>>& faces,
+                                             std::vector<std::pair<int, int>>& feature_edges,
+                                             const std::vector<int>& fixed_vertices, const MetricField& metric,
+                                             const internal::Reference_surface& reference, const NP& np = CGAL::parameters::default_values(),
+                                             internal::Surface_remeshing_statistics* stats = nullptr)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  internal::Optimizer_options o = internal::options_from_np(np);
+  o.protect_constraints = choose_parameter(get_parameter(np, CGAL::internal_np::protect_constraints), false);
+  const std::size_t target = choose_parameter(get_parameter(np, internal_np::number_of_vertices), std::size_t(0));
+  // the geometric error control inserts vertices: with a vertex budget it is off unless asked for
+  const double rel_tol = choose_parameter(get_parameter(np, internal_np::geometric_tolerance), target > 0 ? 0. : 1e-4);
+  if(!(rel_tol >= 0)) throw Invalid_input_error("geometric_tolerance must be >= 0");
+  internal::validate_surface(points, faces);
+  std::vector<char> fixed(points.size(), 0);
+  for(int v : fixed_vertices) {
+    if(v < 0 || v >= int(points.size())) throw Invalid_input_error("fixed vertex index out of range");
+    fixed[v] = 1;
+  }
+  std::vector<internal::Edge_key> features;
+  for(const auto& e : feature_edges) {
+    if(e.first < 0 || e.second < 0 || e.first >= int(points.size()) || e.second >= int(points.size()))
+      throw Invalid_input_error("feature edge with a vertex index out of range");
+    features.push_back(internal::edge_key(e.first, e.second));
+  }
+  if(o.protect_constraints)
+    for(const auto& e : features) fixed[e.first] = fixed[e.second] = 1;
+  internal::Surface_remeshing_statistics st;
+  st.input_vertices = points.size();
+  if(target > 0 && target < points.size()) {
+    // the paper's initial mesh: the reference simplified to the vertex count
+    Real_timer t;
+    t.start();
+    internal::simplify_surface(points, faces, features, fixed, target);
+    st.simplification_seconds = t.time();
+  } else if(target > points.size() && !o.refine) {
+    throw Invalid_input_error("number_of_vertices above the input's count needs refinement (relaxation_only is set)");
+  }
+  st.initial_vertices = points.size();
+  const std::size_t refine_target = (o.refine && target > 0) ? target : 0;
+  internal::Optimizer_statistics os;
+  const Mesh_optimization_return_code rc =
+    internal::remesh_surface_arrays(points, faces, features, fixed, metric, reference, rel_tol * reference.bbox_diagonal(),
+                                    o, refine_target, &os);
+  static_cast<internal::Optimizer_statistics&>(st) = os;
+  if(stats) *stats = st;
+  feature_edges.assign(features.begin(), features.end());
+  return rc;
+}
+
+} // namespace LCT
+
+namespace Polygon_mesh_processing {
+
+/*!
+  \ingroup PkgLCTRef
+  Anisotropic remeshing of the triangle surface `pmesh` by LCT (Fu et al. 2014), in the style of
+  `isotropic_remeshing()`: the triangles follow `metric` (a `MetricField` for surfaces, e.g.
+  `CGAL::LCT::Curvature_metric_field_3`), vertices stay on the reference surface (AABB tree over a
+  copy of its triangles), sharp features are kept as chains of edges.
+  `faces` must be all the faces of `pmesh` (patch remeshing is not supported: a smaller range
+  throws `CGAL::LCT::Invalid_input_error`).
+
+  Named parameters (CGAL's and `CGAL::LCT::parameters`):
+  - `number_of_iterations` (outer iterations; default automatic), `maximum_running_time`,
+  - `number_of_vertices`: below the input's count the input is first simplified to it (CGAL
+    edge collapse, features kept: the paper's initial mesh); above it, the metric is scaled so
+    that the regularisation reaches it (within 4%),
+  - `relaxation_only` (default false): the vertex count is kept (the paper's comparison mode),
+  - `target_edge_length` L (metric units, default 1), `edge_length_ratio` \f$ \beta \f$ (default 1.3),
+  - `geometric_tolerance` \f$ \varepsilon \f$ relative to the reference's bounding-box diagonal (default
+    \f$ 10^{-4} \f$; 0 disables the error control),
+  - `edge_is_constrained_map` (feature edges, updated on output), else features are the edges
+    whose face normals differ by at least `feature_angle` degrees (default 60; 0: none) and the
+    border edges; `vertex_is_constrained_map` (fixed vertices); `protect_constraints` (feature
+    vertices fixed, feature edges never split or collapsed),
+  - `do_project` (default true; must be true: vertices are always projected onto the reference),
+  - `reference_mesh` (a pointer to the surface to project onto, when it differs from `pmesh`),
+  - `visitor` (`after_iteration(const CGAL::LCT::Iteration_info&)`), `quality_guard`,
+    `valence_flip_tolerance`, `min_quality_target`, `convergence`, `freeze_bound`, `do_freeze`.
+
+  \returns as CGAL's Mesh_3 optimizers.
+  \throws CGAL::LCT::Invalid_input_error on bad input: not a triangle mesh, non-manifold,
+  inconsistently oriented, degenerate or self-intersecting faces, a non-finite metric.
+*/
+template <typename FaceRange, typename MetricField, typename PolygonMesh, typename NP = CGAL::parameters::Default_named_parameters>
+Mesh_optimization_return_code anisotropic_remeshing(const FaceRange& face_range, const MetricField& metric, PolygonMesh& pmesh,
+                                                    const NP& np = CGAL::parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  using parameters::is_default_parameter;
+  typedef boost::graph_traits<PolygonMesh> GT;
+  typedef typename GT::vertex_descriptor vd;
+  typedef typename GT::edge_descriptor ed;
+  typedef typename GT::halfedge_descriptor hd;
+
+  if(std::size_t(std::distance(std::begin(face_range), std::end(face_range))) != std::size_t(num_faces(pmesh)))
+    throw LCT::Invalid_input_error("anisotropic_remeshing: the face range must hold every face of the mesh (patch remeshing is not supported)");
+  if(num_faces(pmesh) == 0) throw LCT::Invalid_input_error("anisotropic_remeshing: empty mesh");
+  if(!choose_parameter(get_parameter(np, CGAL::internal_np::do_project), true))
+    throw LCT::Invalid_input_error("anisotropic_remeshing: do_project(false) is not supported: vertices always stay on the reference");
+  if(!CGAL::is_triangle_mesh(pmesh)) throw LCT::Invalid_input_error("anisotropic_remeshing: not a triangle mesh");
+
+  // arrays
+  std::vector<Eigen::Vector3d> points;
+  std::vector<std::array<int, 3>> faces;
+  LCT::Curvature_metric_field_3::to_arrays(pmesh, points, faces);
+  LCT::internal::validate_surface(points, faces);
+  if(CGAL::Polygon_mesh_processing::does_self_intersect(pmesh))
+    throw LCT::Invalid_input_error("anisotropic_remeshing: the surface self-intersects");
+  std::unordered_map<vd, int> id;
+  {
+    int k = 0;
+    for(vd v : vertices(pmesh)) id[v] = k++;
+  }
+  // features
+  std::vector<std::pair<int, int>> features;
+  const bool has_ecm = !is_default_parameter<NP, CGAL::internal_np::edge_is_constrained_t>::value;
+  auto ecm = choose_parameter(get_parameter(np, CGAL::internal_np::edge_is_constrained),
+                              CGAL::Static_boolean_property_map<ed, false>());
+  if(has_ecm) {
+    for(ed e : edges(pmesh))
+      if(get(ecm, e)) features.emplace_back(id[source(e, pmesh)], id[target(e, pmesh)]);
+  } else {
+    const double angle = choose_parameter(get_parameter(np, LCT::internal_np::feature_angle), 60.);
+    if(!(angle >= 0 && angle <= 180)) throw LCT::Invalid_input_error("feature_angle must be in [0, 180] degrees");
+    for(const auto& e : LCT::internal::detect_feature_edges(points, faces, angle)) features.push_back(e);
+  }
+  std::vector<int> fixed;
+  auto vcm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_is_constrained),
+                              CGAL::Static_boolean_property_map<vd, false>());
+  for(vd v : vertices(pmesh))
+    if(get(vcm, v)) fixed.push_back(id[v]);
+
+  // the reference: the metric's own (curvature field) or a copy of the input / reference_mesh
+  auto run = [&](const LCT::internal::Reference_surface& ref) {
+    return LCT::remesh_surface(points, faces, features, fixed, metric, ref, np);
+  };
+  Mesh_optimization_return_code rc;
+  const PolygonMesh* refmesh = choose_parameter(get_parameter(np, LCT::internal_np::reference_mesh), static_cast<const PolygonMesh*>(nullptr));
+  if constexpr(LCT::internal::Has_reference<MetricField>::value) {
+    (void)refmesh;
+    rc = run(metric.reference());
+  } else {
+    std::vector<Eigen::Vector3d> rp;
+    std::vector<std::array<int, 3>> rf;
+    if(refmesh) LCT::Curvature_metric_field_3::to_arrays(*refmesh, rp, rf);
+    else { rp = points; rf = faces; }
+    const LCT::internal::Reference_surface ref(rp, rf);
+    rc = run(ref);
+  }
+
+  // write back
+  if constexpr(LCT::internal::Has_clear_keeping_maps<PolygonMesh>::value) pmesh.clear_without_removing_property_maps();
+  else CGAL::clear(pmesh);
+  auto vpm = get(CGAL::vertex_point, pmesh);
+  typedef typename boost::property_traits<decltype(vpm)>::value_type Point_3;
+  std::vector<vd> nv;
+  nv.reserve(points.size());
+  for(const auto& p : points) {
+    const vd v = add_vertex(pmesh);
+    put(vpm, v, Point_3(p[0], p[1], p[2]));
+    nv.push_back(v);
+  }
+  for(const auto& f : faces) {
+    const std::array<vd, 3> vs = {{nv[f[0]], nv[f[1]], nv[f[2]]}};
+    if(CGAL::Euler::add_face(vs, pmesh) == GT::null_face())
+      throw LCT::Invalid_input_error("anisotropic_remeshing: internal error, the result is not a 2-manifold");
+  }
+  if constexpr(!std::is_same<decltype(ecm), CGAL::Static_boolean_property_map<ed, false>>::value) {
+    for(ed e : edges(pmesh)) put(ecm, e, false);
+    for(const auto& e : features) {
+      const auto h = halfedge(nv[e.first], nv[e.second], pmesh);
+      if(h.second) put(ecm, edge(h.first, pmesh), true);
+    }
+  }
+  (void)sizeof(hd);
+  return rc;
+}
+
+/*!
+  \ingroup PkgLCTRef
+  The same with the curvature metric of the reference (`reference_mesh`, else `pmesh` itself):
+  `CGAL::LCT::Curvature_metric_field_3`.
+*/
+template <typename FaceRange, typename PolygonMesh, typename NP = CGAL::parameters::Default_named_parameters>
+Mesh_optimization_return_code anisotropic_remeshing(const FaceRange& face_range, PolygonMesh& pmesh,
+                                                    const NP& np = CGAL::parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const PolygonMesh* refmesh = choose_parameter(get_parameter(np, LCT::internal_np::reference_mesh), static_cast<const PolygonMesh*>(nullptr));
+  const LCT::Curvature_metric_field_3 metric(refmesh ? *refmesh : pmesh);
+  return anisotropic_remeshing(face_range, metric, pmesh, np);
+}
+
+} // namespace Polygon_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_POLYGON_MESH_PROCESSING_ANISOTROPIC_REMESHING_H
