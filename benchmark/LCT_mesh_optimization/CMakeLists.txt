@@ -4,3 +4,7 @@ target_link_libraries(bench_lct_2 PRIVATE CGAL::LCT)
 # the shared data (2d/ex2a_bamg_1284.mesh for Example II's relaxation row); --data-dir overrides it
 get_filename_component(LCT_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/data" ABSOLUTE)
 target_compile_definitions(bench_lct_2 PRIVATE LCT_SHARED_DATA_DIR="${LCT_SHARED_DATA_DIR}")
+# surface remeshing: ours (lct_remesh_surface's pipeline) vs CGAL's isotropic_remeshing; meshes/ of the shared data
+add_executable(bench_surface bench_surface.cpp)
+target_link_libraries(bench_surface PRIVATE CGAL::LCT)
+target_compile_definitions(bench_surface PRIVATE LCT_SHARED_DATA_DIR="${LCT_SHARED_DATA_DIR}")

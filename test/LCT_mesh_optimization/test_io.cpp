@@ -804,3 +804,281 @@ TEST(IO_SVG, SampleMesh)
   // compact: about 80 bytes per triangle
   EXPECT_LT(text.size(), 100 * m.triangles.size() + 5000);
 }
+
+// ---------------------------------------------------------------------------------------------
+// CGAL/LCT/IO/Surface_render.h
+
+#include <CGAL/LCT/IO/Surface_render.h>
+
+namespace {
+
+using Face3 = std::array<int, 3>;
+
+// octahedron with vertices +-X, +-Y, +-Z (indices 0..5), faces oriented outward
+void octahedron(std::vector<Eigen::Vector3d>& pts, std::vector<Face3>& faces)
+{
+  pts = {Eigen::Vector3d(1, 0, 0),  Eigen::Vector3d(-1, 0, 0), Eigen::Vector3d(0, 1, 0),
+         Eigen::Vector3d(0, -1, 0), Eigen::Vector3d(0, 0, 1),  Eigen::Vector3d(0, 0, -1)};
+  faces.clear();
+  for(int sx = 0; sx < 2; ++sx)
+    for(int sy = 0; sy < 2; ++sy)
+      for(int sz = 0; sz < 2; ++sz) {
+        Face3 f = {{sx, 2 + sy, 4 + sz}};
+        if((sx + sy + sz) % 2 == 1)
+          std::swap(f[1], f[2]);
+        faces.push_back(f);
+      }
+}
+
+// icosahedron (0, +-1, +-phi) and cyclic permutations; faces are the triples at mutual distance 2,
+// oriented outward
+void icosahedron(std::vector<Eigen::Vector3d>& pts, std::vector<Face3>& faces)
+{
+  const double phi = 0.5 * (1 + std::sqrt(5.0));
+  pts.clear();
+  for(int k = 0; k < 3; ++k)
+    for(double a : {-1.0, 1.0})
+      for(double b : {-phi, phi}) {
+        Eigen::Vector3d p(0, a, b);
+        pts.push_back(Eigen::Vector3d(p[(3 - k) % 3], p[(4 - k) % 3], p[(5 - k) % 3]));
+      }
+  auto edge = [&](int i, int j) { return std::fabs((pts[i] - pts[j]).norm() - 2.0) < 1e-9; };
+  faces.clear();
+  for(int i = 0; i < 12; ++i)
+    for(int j = i + 1; j < 12; ++j)
+      for(int k = j + 1; k < 12; ++k)
+        if(edge(i, j) && edge(j, k) && edge(i, k)) {
+          Face3 f = {{i, j, k}};
+          const Eigen::Vector3d n = (pts[j] - pts[i]).cross(pts[k] - pts[i]);
+          if(n.dot(pts[i] + pts[j] + pts[k]) < 0)
+            std::swap(f[1], f[2]);
+          faces.push_back(f);
+        }
+}
+
+std::size_t count_front(const std::vector<Eigen::Vector3d>& pts, const std::vector<Face3>& faces,
+                        const Eigen::Vector3d& view)
+{
+  std::size_t n = 0;
+  for(const Face3& f : faces)
+    if((pts[f[1]] - pts[f[0]]).cross(pts[f[2]] - pts[f[0]]).dot(view) > 0)
+      ++n;
+  return n;
+}
+
+// coordinates of the k-th <polygon>
+std::vector<double> polygon_coords(const std::string& text, std::size_t k)
+{
+  const std::string tag = "<polygon points=\"";
+  std::size_t p = text.find(tag);
+  for(std::size_t i = 0; i < k && p != std::string::npos; ++i)
+    p = text.find(tag, p + tag.size());
+  std::vector<double> c;
+  if(p == std::string::npos)
+    return c;
+  const std::size_t b = p + tag.size(), e = text.find('"', b);
+  std::string s = text.substr(b, e - b);
+  std::replace(s.begin(), s.end(), ',', ' ');
+  std::istringstream in(s);
+  for(double x; in >> x;)
+    c.push_back(x);
+  return c;
+}
+
+} // namespace
+
+TEST(IO_SurfaceRender, OctahedronDefaultView)
+{
+  std::vector<Eigen::Vector3d> pts;
+  std::vector<Face3> faces;
+  octahedron(pts, faces);
+  ASSERT_EQ(faces.size(), 8u);
+  std::vector<double> values;
+  for(std::size_t i = 0; i < faces.size(); ++i)
+    values.push_back(i / 7.0);
+  Temp_file f(".svg");
+  Surface_render_options opt;
+  opt.title = "octa <test>";
+  write_surface_svg(f.path, pts, faces, values, opt);
+  ASSERT_TRUE(file_exists(f.path));
+  const std::string text = slurp(f.path);
+  const std::size_t n_front = count_front(pts, faces, opt.view);
+  EXPECT_EQ(n_front, 4u); // view (1, 0.7, 1.3): the faces with normal . view > 0
+  EXPECT_EQ(count_substr(text, "<polygon"), n_front);
+  EXPECT_NE(text.find("width=\"1000\""), std::string::npos);
+  EXPECT_NE(text.find("octa &lt;test&gt;"), std::string::npos);
+  EXPECT_NE(text.find("linearGradient"), std::string::npos);
+  EXPECT_NE(text.find("</svg>"), std::string::npos);
+  // coordinates have at most 1 decimal and lie inside the picture
+  for(std::size_t k = 0; k < n_front; ++k) {
+    const std::vector<double> c = polygon_coords(text, k);
+    ASSERT_EQ(c.size(), 6u);
+    for(double x : c) {
+      EXPECT_NEAR(x * 10, std::round(x * 10), 1e-9);
+      EXPECT_GE(x, 0);
+      EXPECT_LE(x, 1000);
+    }
+  }
+  // no legend: nothing but the faces
+  opt.draw_legend = false;
+  Temp_file g(".svg");
+  write_surface_svg(g.path, pts, faces, values, opt);
+  const std::string bare = slurp(g.path);
+  EXPECT_EQ(count_substr(bare, "<polygon"), n_front);
+  EXPECT_EQ(bare.find("<text"), std::string::npos);
+}
+
+TEST(IO_SurfaceRender, IcosahedronCullsBackFaces)
+{
+  std::vector<Eigen::Vector3d> pts;
+  std::vector<Face3> faces;
+  icosahedron(pts, faces);
+  ASSERT_EQ(pts.size(), 12u);
+  ASSERT_EQ(faces.size(), 20u);
+  const std::vector<double> values(faces.size(), 0.5);
+  for(const Eigen::Vector3d& view : {Eigen::Vector3d(1, 0.7, 1.3), Eigen::Vector3d(-0.3, 0.2, -1)}) {
+    Surface_render_options opt;
+    opt.view = view;
+    const std::size_t n_front = count_front(pts, faces, view);
+    EXPECT_GT(n_front, 0u);
+    EXPECT_LT(n_front, faces.size());
+    Temp_file f(".svg");
+    write_surface_svg(f.path, pts, faces, values, opt);
+    EXPECT_EQ(count_substr(slurp(f.path), "<polygon"), n_front);
+    // reversed orientation: exactly the other faces are drawn (the view is generic)
+    std::vector<Face3> flipped = faces;
+    for(Face3& t : flipped)
+      std::swap(t[1], t[2]);
+    Temp_file g(".svg");
+    write_surface_svg(g.path, pts, flipped, values, opt);
+    EXPECT_EQ(count_substr(slurp(g.path), "<polygon"), faces.size() - n_front);
+  }
+}
+
+TEST(IO_SurfaceRender, UpIsUpAndRightIsRight)
+{
+  // triangle in the plane y = 0 facing -Y, seen from -Y with Z up: X goes right, Z goes up
+  const std::vector<Eigen::Vector3d> pts = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0),
+                                            Eigen::Vector3d(0, 0, 1)};
+  const std::vector<Face3> faces = {{{0, 1, 2}}};
+  Surface_render_options opt;
+  opt.view = Eigen::Vector3d(0, -2, 0);
+  opt.draw_legend = false;
+  Temp_file f(".svg");
+  write_surface_svg(f.path, pts, faces, {0.0}, opt);
+  const std::vector<double> c = polygon_coords(slurp(f.path), 0);
+  ASSERT_EQ(c.size(), 6u);
+  EXPECT_LT(c[0], c[2]);             // vertex 1 right of vertex 0
+  EXPECT_EQ(c[1], c[3]);             // same height
+  EXPECT_EQ(c[0], c[4]);             // vertex 2 above vertex 0
+  EXPECT_GT(c[1], c[5]);             // (SVG y axis points down)
+  EXPECT_NEAR(c[2] - c[0], 940, 0.1); // width 1000 minus a 3% margin on both sides
+  // seen from +Y the triangle faces away
+  opt.view = Eigen::Vector3d(0, 1, 0);
+  write_surface_svg(f.path, pts, faces, {0.0}, opt);
+  EXPECT_EQ(count_substr(slurp(f.path), "<polygon"), 0u);
+  // an up direction parallel to the view falls back to Y
+  opt.view = Eigen::Vector3d(0, 0, 1);
+  opt.up = Eigen::Vector3d(0, 0, 5);
+  write_surface_svg(f.path, {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0)}, faces,
+                    {0.0}, opt);
+  const std::vector<double> d = polygon_coords(slurp(f.path), 0);
+  ASSERT_EQ(d.size(), 6u);
+  EXPECT_LT(d[0], d[2]);
+  EXPECT_GT(d[1], d[5]);
+}
+
+TEST(IO_SurfaceRender, PainterOrderShadingAndFeatures)
+{
+  // two triangles facing +Z at z = 1 (near, listed first, red) and z = 0 (far, blue), a tilted
+  // one (shaded darker)
+  const std::vector<Eigen::Vector3d> pts = {
+    Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 0, 1), Eigen::Vector3d(0, 1, 1),
+    Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0),
+    Eigen::Vector3d(2, 0, 0), Eigen::Vector3d(3, 0, 1), Eigen::Vector3d(2, 1, 0)};
+  const std::vector<Face3> faces = {{{0, 1, 2}}, {{3, 4, 5}}, {{6, 7, 8}}};
+  Surface_render_options opt;
+  opt.view = Eigen::Vector3d(0, 0, 1);
+  opt.value_min = -1;
+  opt.value_max = 3;
+  opt.feature_edges = {{0, 1}, {4, 3}, {0, 4}}; // the last one is no mesh edge
+  Temp_file f(".svg");
+  write_surface_svg(f.path, pts, faces, {3.0, -1.0, 42.0}, opt);
+  const std::string text = slurp(f.path);
+  EXPECT_EQ(count_substr(text, "<polygon"), 3u);
+  const std::size_t blue = text.find("fill=\"#000096\""), red = text.find("fill=\"#d20000\"");
+  ASSERT_NE(blue, std::string::npos); // facing the headlight: unshaded ramp colours
+  ASSERT_NE(red, std::string::npos);
+  EXPECT_LT(blue, red); // the far triangle is painted first
+  // 42 clipped to red, shaded by 0.25 + 0.75 cos 45 deg: 210 * 0.78 = 164
+  EXPECT_NE(text.find("fill=\"#a40000\""), std::string::npos);
+  // two features drawn, each right after its (only) triangle
+  EXPECT_EQ(count_substr(text, "<path d=\"M"), 2u);
+  EXPECT_EQ(count_substr(text, "stroke=\"#ff00ff\""), 2u);
+  EXPECT_LT(blue, text.find("<path d=\"M"));
+  EXPECT_LT(text.find("<path d=\"M"), red);
+  EXPECT_GT(text.rfind("<path d=\"M"), red);
+  // no mesh edges: faces are outlined in their own colour
+  opt.stroke_px = 0;
+  opt.feature_edges.clear();
+  write_surface_svg(f.path, pts, faces, {3.0, -1.0, 0.0}, opt);
+  EXPECT_NE(slurp(f.path).find("fill=\"#d20000\" stroke=\"#d20000\""), std::string::npos);
+}
+
+TEST(IO_SurfaceRender, RejectsBadInput)
+{
+  std::vector<Eigen::Vector3d> pts;
+  std::vector<Face3> faces;
+  octahedron(pts, faces);
+  const std::vector<double> values(faces.size(), 0.5);
+  Temp_file f(".svg");
+  EXPECT_THROW(write_surface_svg(f.path, {}, faces, values), Invalid_input_error);
+  EXPECT_THROW(write_surface_svg(f.path, pts, {}, {}), Invalid_input_error);
+  EXPECT_THROW(write_surface_svg(f.path, pts, faces, std::vector<double>(3, 0.5)), Invalid_input_error);
+  std::vector<Face3> bad = faces;
+  bad[3][1] = 6;
+  EXPECT_THROW(write_surface_svg(f.path, pts, bad, values), Invalid_input_error);
+  bad[3][1] = -1;
+  EXPECT_THROW(write_surface_svg(f.path, pts, bad, values), Invalid_input_error);
+  std::vector<Eigen::Vector3d> nan_pts = pts;
+  nan_pts[2][1] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(write_surface_svg(f.path, nan_pts, faces, values), Invalid_input_error);
+  Surface_render_options opt;
+  opt.feature_edges = {{0, 7}};
+  EXPECT_THROW(write_surface_svg(f.path, pts, faces, values, opt), Invalid_input_error);
+  opt = Surface_render_options();
+  opt.value_min = opt.value_max = 1;
+  EXPECT_THROW(write_surface_svg(f.path, pts, faces, values, opt), Invalid_input_error);
+  opt = Surface_render_options();
+  opt.view = Eigen::Vector3d::Zero();
+  EXPECT_THROW(write_surface_svg(f.path, pts, faces, values, opt), Invalid_input_error);
+  EXPECT_THROW(write_surface_svg("/nonexistent_dir_lct/x.svg", pts, faces, values), File_format_error);
+  EXPECT_THROW(write_surface_svg("/nonexistent_dir_lct/x.svg", pts, faces, values), Invalid_input_error);
+  EXPECT_THROW(write_surface_png("/nonexistent_dir_lct/x.png", pts, faces, values), Invalid_input_error);
+  EXPECT_FALSE(file_exists(f.path)); // nothing written by the rejected calls
+}
+
+TEST(IO_SurfaceRender, Png)
+{
+  std::vector<Eigen::Vector3d> pts;
+  std::vector<Face3> faces;
+  octahedron(pts, faces);
+  Surface_render_options opt;
+  opt.width_px = 200;
+  Temp_file png(".png");
+  const std::string svg = png.path.substr(0, png.path.size() - 4) + ".svg";
+  bool converted = false;
+  try {
+    write_surface_png(png.path, pts, faces, std::vector<double>(faces.size(), 0.25), opt);
+    converted = true;
+  } catch(const File_format_error& e) {
+    EXPECT_NE(std::string(e.what()).find("PNG"), std::string::npos) << e.what(); // no converter
+  }
+  EXPECT_TRUE(file_exists(svg));
+  EXPECT_EQ(count_substr(slurp(svg), "<polygon"), 4u);
+  if(converted) {
+    const std::string head = slurp(png.path).substr(0, 8);
+    EXPECT_EQ(head, std::string("\x89PNG\r\n\x1a\n", 8));
+  }
+  std::remove(svg.c_str());
+}

@@ -3,11 +3,19 @@
 #include <CGAL/LCT/internal/curvature_tensors.h>
 #include <CGAL/LCT/internal/Surface_geometry.h>
 #include <CGAL/LCT/internal/Surface_domain.h>
+#include <CGAL/Polygon_mesh_processing/anisotropic_remeshing.h>
+#include <CGAL/LCT/Quality_report_surface.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <random>
+#include <sys/wait.h>
 
 namespace {
 typedef Eigen::Vector3d P3;
@@ -136,6 +144,9 @@ TEST(Curvature_, SmoothingKeepsConstantCurvatureAndMetricFloor)
 namespace {
 struct Uniform_3
 {
+  static constexpr int dimension = 3;
+  typedef Eigen::Vector3d Point;
+  typedef Eigen::Matrix3d Tensor;
   Eigen::Matrix3d M;
   Eigen::Matrix3d operator()(const P3&) const { return M; }
 };
@@ -213,4 +224,335 @@ TEST(SurfaceRelaxer_, BadInputIsRejected)
   Triangle_mesh<3> m;
   Faces bad = {{{0, 1, 999}}};
   EXPECT_THROW(build_surface_mesh(p, bad, {}, {}, m), CGAL::LCT::Invalid_input_error);
+}
+
+// ------------------------------------------------------------------------ surface remeshing
+
+namespace {
+typedef CGAL::Exact_predicates_inexact_constructions_kernel EK;
+typedef CGAL::Surface_mesh<EK::Point_3> SMesh;
+
+// the cube [-1,1]^3, each face an n x n grid of squares split into two triangles, outward
+void grid_cube(int n, std::vector<P3>& p, Faces& f)
+{
+  p.clear();
+  f.clear();
+  std::map<std::array<long, 3>, int> id;
+  auto vid = [&](const P3& x) {
+    const std::array<long, 3> k = {{std::lround(x[0] * 1000), std::lround(x[1] * 1000), std::lround(x[2] * 1000)}};
+    auto it = id.find(k);
+    if(it != id.end()) return it->second;
+    p.push_back(x);
+    return id[k] = int(p.size()) - 1;
+  };
+  for(int axis = 0; axis < 3; ++axis)
+    for(int side = -1; side <= 1; side += 2) {
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      for(int i = 0; i < n; ++i)
+        for(int j = 0; j < n; ++j) {
+          auto at = [&](int a, int b) {
+            P3 x;
+            x[axis] = side;
+            x[u] = -1 + 2. * a / n;
+            x[v] = -1 + 2. * b / n;
+            return vid(x);
+          };
+          const int a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
+          if(side > 0) { f.push_back({{a, b, c}}); f.push_back({{a, c, d}}); }
+          else { f.push_back({{a, c, b}}); f.push_back({{a, d, c}}); }
+        }
+    }
+}
+
+SMesh to_surface_mesh(const std::vector<P3>& p, const Faces& f)
+{
+  SMesh m;
+  std::vector<SMesh::Vertex_index> v;
+  for(const auto& x : p) v.push_back(m.add_vertex(EK::Point_3(x[0], x[1], x[2])));
+  for(const auto& t : f) m.add_face(v[t[0]], v[t[1]], v[t[2]]);
+  return m;
+}
+
+void from_surface_mesh(const SMesh& m, std::vector<P3>& p, Faces& f)
+{
+  p.clear();
+  f.clear();
+  CGAL::LCT::Curvature_metric_field_3::to_arrays(m, p, f);
+}
+
+double distance_to_cube_edges(const P3& x)
+{
+  // a point on a cube edge has two coordinates at +-1
+  double d[3];
+  for(int k = 0; k < 3; ++k) d[k] = 1. - std::abs(x[k]);
+  std::sort(d, d + 3);
+  return std::hypot(d[0], d[1]);
+}
+} // namespace
+
+TEST(SurfaceRemeshing_, CubeKeepsItsFeaturesAndCorners)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  namespace lct = CGAL::LCT::parameters;
+  std::vector<P3> p;
+  Faces f;
+  grid_cube(8, p, f);
+  SMesh m = to_surface_mesh(p, f);
+  ASSERT_EQ(m.number_of_vertices(), 386u);
+  const Uniform_3 metric{Eigen::Matrix3d::Identity() * 36.}; // unit edges of length 1/6
+  auto ecm = m.add_property_map<SMesh::Edge_index, bool>("e:f", false).first;
+  for(const auto& e : CGAL::LCT::internal::detect_feature_edges(p, f, 60.))
+    ecm[m.edge(m.halfedge(SMesh::Vertex_index(e.first), SMesh::Vertex_index(e.second)))] = true;
+  const auto rc = PMP::anisotropic_remeshing(faces(m), metric, m, lct::edge_is_constrained_map(ecm).geometric_tolerance(0));
+  EXPECT_TRUE(rc == CGAL::CONVERGENCE_REACHED || rc == CGAL::ALL_VERTICES_FROZEN) << int(rc);
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(m));
+  EXPECT_TRUE(CGAL::is_closed(m));
+  std::vector<P3> q;
+  Faces qf;
+  from_surface_mesh(m, q, qf);
+  // refined from 1/4 to about 1/6 edges: more vertices, all on the cube, no fold
+  EXPECT_GT(q.size(), 500u);
+  for(const auto& x : q) EXPECT_NEAR(x.cwiseAbs().maxCoeff(), 1., 1e-9) << "vertex off the cube";
+  for(const auto& t : qf) {
+    const P3 n = (q[t[1]] - q[t[0]]).cross(q[t[2]] - q[t[0]]);
+    const P3 c = (q[t[0]] + q[t[1]] + q[t[2]]) / 3.;
+    int axis = 0;
+    c.cwiseAbs().maxCoeff(&axis);
+    EXPECT_GT(n[axis] * c[axis], 0.) << "folded or misoriented triangle";
+    EXPECT_GT(n.norm(), 1e-10) << "degenerate triangle";
+  }
+  // the 8 corners are still vertices; every output feature edge lies on a cube edge, and the
+  // feature edges cover the 12 cube edges (total length 24)
+  int corners = 0;
+  for(const auto& x : q) if((x.cwiseAbs() - P3(1, 1, 1)).norm() < 1e-12) ++corners;
+  EXPECT_EQ(corners, 8);
+  double length = 0;
+  std::size_t nfe = 0;
+  for(auto e : m.edges()) {
+    if(!ecm[e]) continue;
+    ++nfe;
+    const auto& a = m.point(m.vertex(e, 0));
+    const auto& b = m.point(m.vertex(e, 1));
+    const P3 pa(a.x(), a.y(), a.z()), pb(b.x(), b.y(), b.z());
+    EXPECT_LT(distance_to_cube_edges(pa), 1e-9);
+    EXPECT_LT(distance_to_cube_edges(0.5 * (pa + pb)), 1e-9) << "feature edge across a face";
+    length += (pb - pa).norm();
+  }
+  EXPECT_GT(nfe, 12u * 8u);
+  EXPECT_NEAR(length, 24., 1e-9);
+  // quality under the metric: a uniform metric on planar faces
+  const auto r = CGAL::LCT::compute_quality_report_surface(q, qf, metric);
+  EXPECT_GT(r.xi.min, 0.5);
+  EXPECT_GT(r.xi.avg, 0.9);
+}
+
+TEST(SurfaceRemeshing_, PureRelaxationOfAnEllipsoidKeepsCountAndStaysOnTheReference)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  namespace lct = CGAL::LCT::parameters;
+  std::vector<P3> rp, p;
+  Faces rf, f;
+  icosphere(4, 1., rp, rf);
+  for(auto& x : rp) x = P3(2. * x[0], x[1], 0.5 * x[2]);
+  icosphere(2, 1., p, f);
+  for(auto& x : p) x = P3(2. * x[0], x[1], 0.5 * x[2]);
+  SMesh ref = to_surface_mesh(rp, rf), m = to_surface_mesh(p, f);
+  const CGAL::LCT::Curvature_metric_field_3 metric(ref);
+  const auto& R = metric.reference();
+  std::vector<P3> q0;
+  Faces f0;
+  from_surface_mesh(m, q0, f0);
+  const auto r0 = CGAL::LCT::compute_quality_report_surface(q0, f0, metric, &R);
+  const auto rc = PMP::anisotropic_remeshing(faces(m), metric, m, lct::relaxation_only(true).reference_mesh(&ref));
+  EXPECT_NE(rc, CGAL::MESH_OPTIMIZATION_UNKNOWN_ERROR);
+  std::vector<P3> q;
+  Faces qf;
+  from_surface_mesh(m, q, qf);
+  EXPECT_EQ(q.size(), p.size()) << "pure relaxation changed the vertex count";
+  for(const auto& x : q) EXPECT_LT(std::sqrt(R.squared_distance(x)), 1e-9 * R.bbox_diagonal()) << "vertex off the reference";
+  const auto r1 = CGAL::LCT::compute_quality_report_surface(q, qf, metric, &R);
+  std::printf("ellipsoid, pure relaxation: xi %.3f/%.3f -> %.3f/%.3f, LCT energy %.4g -> %.4g\n", r0.xi.min, r0.xi.avg,
+              r1.xi.min, r1.xi.avg, r0.lct_energy, r1.lct_energy);
+  EXPECT_LT(r1.lct_energy, r0.lct_energy);
+  EXPECT_GT(r1.xi.avg, r0.xi.avg);
+  EXPECT_TRUE(r1.has_hausdorff);
+  EXPECT_LT(r1.hausdorff, 0.05);
+}
+
+TEST(SurfaceRemeshing_, TangentStepMatchesFiniteDifferencesOfThe3DEnergy)
+{
+  // a planar star in a tilted plane: the star expressed in the vertex's tangent frame with the
+  // tangent metrics B^T M B gives the gradient of the 3D star energy along the tangent plane
+  using namespace CGAL::LCT::internal;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1., 1.);
+  const P3 N = P3(0.3, -0.5, 0.8).normalized();
+  const auto B = Surface_geometry<Uniform_3>::tangent_basis(N);
+  Eigen::Matrix3d A;
+  A << 3, 1, 0.5, 1, 2, 0.2, 0.5, 0.2, 1.5;
+  const P3 p0(0.05, -0.02, 0.03);
+  std::vector<P3> ring;
+  for(int k = 0; k < 6; ++k) {
+    const double t = k * M_PI / 3 + 0.2 * u(rng);
+    ring.push_back(p0 + B * Eigen::Vector2d(std::cos(t), std::sin(t)) * (1 + 0.2 * u(rng)));
+  }
+  auto tensor = [&](const P3& x) { return Eigen::Matrix3d(A + 0.5 * x[0] * Eigen::Matrix3d::Identity()); };
+  // 3D energy of the star with the vertex at p (tensors at the vertices)
+  auto E3 = [&](const P3& p) {
+    double e = 0;
+    for(int k = 0; k < 6; ++k) {
+      const P3 b = ring[k], c = ring[(k + 1) % 6];
+      const Local_triangle L = surface_local_triangle(p, b, c, (tensor(p) + tensor(b) + tensor(c)) / 3.);
+      e += simplex_energy<2>(L.P, L.H);
+    }
+    return e;
+  };
+  // gradient from the tangent-frame star with the metric frozen (as in the Newton step)
+  Eigen::Vector2d g = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d h = Eigen::Matrix2d::Zero();
+  auto tan = [&](const Eigen::Matrix3d& M) { return Eigen::Matrix2d(B.transpose() * M * B); };
+  for(int k = 0; k < 6; ++k) {
+    const P3 b = ring[k], c = ring[(k + 1) % 6];
+    const Simplex_points<2> P = {{Eigen::Vector2d::Zero(), Eigen::Vector2d(B.transpose() * (b - p0)),
+                                  Eigen::Vector2d(B.transpose() * (c - p0))}};
+    simplex_vertex_derivatives<2>(P, Eigen::Matrix2d((tan(tensor(p0)) + tan(tensor(b)) + tan(tensor(c))) / 3.), 0, g, h);
+  }
+  // finite differences of E3 with the vertex tensor frozen at p0
+  auto E3f = [&](const P3& p) {
+    double e = 0;
+    for(int k = 0; k < 6; ++k) {
+      const P3 b = ring[k], c = ring[(k + 1) % 6];
+      const Local_triangle L = surface_local_triangle(p, b, c, (tensor(p0) + tensor(b) + tensor(c)) / 3.);
+      e += simplex_energy<2>(L.P, L.H);
+    }
+    return e;
+  };
+  const double eps = 1e-6;
+  for(int d = 0; d < 2; ++d) {
+    const P3 t = B.col(d);
+    const double fd = (E3f(p0 + eps * t) - E3f(p0 - eps * t)) / (2 * eps);
+    EXPECT_NEAR(g[d], fd, 1e-6 * (1 + std::abs(fd)));
+  }
+  (void)E3;
+}
+
+TEST(SurfaceRemeshing_, BadInputGivesClearErrors)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  using CGAL::LCT::Invalid_input_error;
+  using namespace CGAL::LCT::internal;
+  std::vector<P3> p;
+  Faces f;
+  icosphere(1, 1., p, f);
+  Triangle_mesh<3> m;
+  auto message = [&](const std::vector<P3>& pp, const Faces& ff) -> std::string {
+    try { build_surface_mesh(pp, ff, {}, {}, m); } catch(const Invalid_input_error& e) { return e.what(); }
+    return "";
+  };
+  // non-manifold edge: a third triangle on an edge
+  Faces nm = f;
+  std::vector<P3> pn = p;
+  pn.push_back(P3(0, 0, 3));
+  nm.push_back({{f[0][0], f[0][1], int(pn.size()) - 1}});
+  EXPECT_NE(message(pn, nm).find("non-manifold"), std::string::npos) << message(pn, nm);
+  // inconsistent orientation
+  Faces flipped = f;
+  std::swap(flipped[3][0], flipped[3][1]);
+  EXPECT_NE(message(p, flipped).find("orient"), std::string::npos) << message(p, flipped);
+  // degenerate face
+  std::vector<P3> pd = p;
+  pd[f[0][2]] = 0.5 * (pd[f[0][0]] + pd[f[0][1]]);
+  EXPECT_NE(message(pd, f).find("degenerate"), std::string::npos) << message(pd, f);
+  // index out of range, NaN coordinate, empty
+  Faces oor = f;
+  oor[1][2] = 1000;
+  EXPECT_NE(message(p, oor).find("out of range"), std::string::npos);
+  std::vector<P3> pnan = p;
+  pnan[2][1] = std::nan("");
+  EXPECT_NE(message(pnan, f).find("non-finite"), std::string::npos);
+  EXPECT_NE(message({}, {}).find("empty"), std::string::npos);
+  // non-manifold vertex: two spheres sharing one vertex
+  {
+    std::vector<P3> p2 = p;
+    Faces f2 = f;
+    const int off = int(p2.size());
+    for(const auto& x : p) p2.push_back(x + P3(2, 0, 0));
+    for(auto t : f) { for(int& k : t) k += off; f2.push_back(t); }
+    // identify the vertex of the second sphere at (1,0,0)+(2,0,0)-... simply merge vertex `off + i` with `j`
+    int i1 = 0, j1 = 0;
+    for(int k = 0; k < int(p.size()); ++k) { if(p[k][0] > p[i1][0]) i1 = k; if(p[k][0] < p[j1][0]) j1 = k; }
+    for(auto& t : f2) for(int& k : t) if(k == off + j1) k = i1;
+    EXPECT_NE(message(p2, f2).find("non-manifold vertex"), std::string::npos) << message(p2, f2);
+  }
+  // self-intersecting surface and bad metric through the public function
+  {
+    std::vector<P3> p2 = p;
+    Faces f2 = f;
+    const int off = int(p2.size());
+    for(const auto& x : p) p2.push_back(x + P3(0.5, 0, 0));
+    for(auto t : f) { for(int& k : t) k += off; f2.push_back(t); }
+    SMesh sm = to_surface_mesh(p2, f2);
+    const Uniform_3 metric{Eigen::Matrix3d::Identity()};
+    try {
+      PMP::anisotropic_remeshing(faces(sm), metric, sm);
+      ADD_FAILURE() << "self-intersection accepted";
+    } catch(const Invalid_input_error& e) {
+      EXPECT_NE(std::string(e.what()).find("self-intersect"), std::string::npos) << e.what();
+    }
+  }
+  {
+    SMesh sm = to_surface_mesh(p, f);
+    Eigen::Matrix3d bad = Eigen::Matrix3d::Identity();
+    bad(0, 0) = std::nan("");
+    const Uniform_3 metric{bad};
+    try {
+      PMP::anisotropic_remeshing(faces(sm), metric, sm);
+      ADD_FAILURE() << "NaN metric accepted";
+    } catch(const Invalid_input_error& e) {
+      EXPECT_NE(std::string(e.what()).find("metric"), std::string::npos) << e.what();
+    }
+  }
+}
+
+namespace {
+int run_surface_tool(const std::string& args)
+{
+  const std::string cmd = std::string(LCT_BIN_DIR) + "/lct_remesh_surface --quiet " + args + " > /dev/null 2>&1";
+  const int st = std::system(cmd.c_str());
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+} // namespace
+
+TEST(SurfaceRemeshing_, ToolRemeshesFertilitySmallAndRejectsBadFiles)
+{
+  const std::string data = std::string(LCT_SHARED_DATA_DIR) + "/meshes/";
+  const std::string out = ::testing::TempDir() + "lct_surface_tool";
+  ASSERT_EQ(run_surface_tool("--reference " + data + "fertility_small.off --vertices 2000 -o " + out + ".off --report " +
+                             out + ".json --metric-out " + out + ".sol"), 0);
+  std::ifstream js(out + ".json");
+  ASSERT_TRUE(js.good());
+  const std::string s((std::istreambuf_iterator<char>(js)), std::istreambuf_iterator<char>());
+  auto value = [&](const std::string& key, const std::string& sub) {
+    std::size_t k = s.find("\"" + key + "\"");
+    if(!sub.empty()) k = s.find("\"" + sub + "\"", k);
+    return std::atof(s.c_str() + s.find(':', k) + 1);
+  };
+  const double nv = value("vertices", "");
+  EXPECT_NEAR(nv, 2000., 100.);
+  EXPECT_GT(value("xi", "min"), 0.3);
+  EXPECT_GT(value("xi", "avg"), 0.85);
+  EXPECT_GT(value("theta", "avg"), 48.);
+  EXPECT_LT(value("hausdorff", ""), 0.01);
+  EXPECT_TRUE(std::ifstream(out + ".off").good());
+  EXPECT_TRUE(std::ifstream(out + ".sol").good());
+  // bad input: exit 2
+  {
+    std::ofstream bad(out + "_bad.off");
+    bad << "OFF\n3 1 0\n0 0 0\n1 0 0\n";
+  }
+  EXPECT_EQ(run_surface_tool("--reference " + out + "_bad.off"), 2);
+  EXPECT_EQ(run_surface_tool("--reference /nonexistent.off"), 2);
+  EXPECT_EQ(run_surface_tool(""), 2);
+  EXPECT_EQ(run_surface_tool("--reference " + data + "fertility_small.off --vertices -5"), 2);
+  EXPECT_EQ(run_surface_tool("--reference " + data + "block_foldovers.off"), 2); // self-intersecting
 }

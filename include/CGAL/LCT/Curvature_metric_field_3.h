@@ -33,6 +33,7 @@ namespace LCT {
 class Curvature_metric_field_3
 {
 public:
+  static constexpr int dimension = 3;
   typedef Eigen::Vector3d Point;
   typedef Eigen::Matrix3d Tensor;
 

@@ -46,22 +46,58 @@ inline void validate_surface(const std::vector<Vec<3>>& p, const std::vector<std
   }
 }
 
+/// removes, repeatedly, the chains of sharp edges that hang free (an end point with no other
+/// feature edge) and have fewer than `min_edges` edges: on scanned or noisy surfaces these are
+/// estimation noise, and their fixed end points would pin badly shaped triangles. Border edges
+/// (`keep`) are never removed.
+inline void prune_dangling_feature_chains(std::set<Edge_key>& features, const std::set<Edge_key>& keep, int min_edges)
+{
+  if(min_edges <= 1) return;
+  for(bool changed = true; changed;) {
+    changed = false;
+    std::map<int, std::vector<int>> adj;
+    for(const auto& e : features) { adj[e.first].push_back(e.second); adj[e.second].push_back(e.first); }
+    for(const auto& kv : adj) {
+      if(kv.second.size() != 1) continue;
+      // walk from the free end to the next vertex with another degree than 2
+      std::vector<Edge_key> chain;
+      int prev = kv.first, cur = kv.second[0];
+      chain.push_back(edge_key(prev, cur));
+      while(adj[cur].size() == 2 && int(chain.size()) < min_edges) {
+        const int nx = adj[cur][0] == prev ? adj[cur][1] : adj[cur][0];
+        prev = cur;
+        cur = nx;
+        chain.push_back(edge_key(prev, cur));
+      }
+      if(int(chain.size()) >= min_edges) continue;
+      bool border = false;
+      for(const auto& e : chain) border = border || keep.count(e);
+      if(border) continue;
+      for(const auto& e : chain) features.erase(e);
+      changed = true;
+      break; // adjacency changed
+    }
+  }
+}
+
 /// edges whose two face normals make an angle of at least `angle_deg` (CGAL's detect_sharp_edges
-/// convention), plus border edges
+/// convention), plus border edges; free-hanging chains of fewer than `min_dangling_chain` sharp
+/// edges are dropped (see prune_dangling_feature_chains)
 inline std::set<Edge_key> detect_feature_edges(const std::vector<Vec<3>>& p, const std::vector<std::array<int, 3>>& f,
-                                               double angle_deg)
+                                               double angle_deg, int min_dangling_chain = 5)
 {
   std::map<Edge_key, std::vector<int>> ef;
   for(int t = 0; t < int(f.size()); ++t)
     for(int k = 0; k < 3; ++k) ef[edge_key(f[t][k], f[t][(k + 1) % 3])].push_back(t);
   auto normal = [&](int t) { return Vec<3>((p[f[t][1]] - p[f[t][0]]).cross(p[f[t][2]] - p[f[t][0]]).normalized()); };
   const double c = std::cos(angle_deg * M_PI / 180.);
-  std::set<Edge_key> out;
+  std::set<Edge_key> out, border;
   for(const auto& kv : ef) {
-    if(kv.second.size() == 1) { out.insert(kv.first); continue; }
+    if(kv.second.size() == 1) { out.insert(kv.first); border.insert(kv.first); continue; }
     if(kv.second.size() == 2 && angle_deg > 0 && angle_deg < 180 && normal(kv.second[0]).dot(normal(kv.second[1])) <= c)
       out.insert(kv.first);
   }
+  prune_dangling_feature_chains(out, border, min_dangling_chain);
   return out;
 }
 

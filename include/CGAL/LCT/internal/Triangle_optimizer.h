@@ -737,6 +737,7 @@ public:
     bool converged = false;
     bool refine = m_opt.refine;
     int quiet_iterations = 0;
+    std::vector<std::size_t> counts;
     for(int it = 1; it <= max_outer; ++it) {
       Iteration_info info;
       info.iteration = it;
@@ -754,6 +755,13 @@ public:
         // a hard cap on the regularisation (limit cycles the quiet rule does not catch); the
         // remaining iterations are pure relaxation
         if(it >= m_opt.max_regularisation_iterations) refine = false;
+        // ... and cycles with more churn: the vertex count has stayed within a narrow band for
+        // ten iterations
+        counts.push_back(m_mesh.number_of_vertices());
+        if(counts.size() >= 10) {
+          const auto lo_hi = std::minmax_element(counts.end() - 10, counts.end());
+          if(double(*lo_hi.second - *lo_hi.first) <= 2. + double(m_mesh.number_of_vertices()) / 200.) refine = false;
+        }
       }
       valence_flip_pass();
       const bool topo_changed = ns + nc > 0;
