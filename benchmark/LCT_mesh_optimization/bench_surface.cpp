@@ -55,9 +55,10 @@ struct Case
 {
   std::string name;   // file name without .off
   std::size_t target; // vertex count
+  double tolerance = 0.; // geometric tolerance (relative to the diagonal), as lct_remesh_surface --tolerance
 };
 
-static std::vector<Case> default_cases() { return {{"fertility", 12480}, {"fandisk", 7950}, {"rocker-arm", 5550}}; }
+static std::vector<Case> default_cases() { return {{"fertility", 12480, 5e-4}, {"fandisk", 7950, 0.}, {"rocker-arm", 5550, 0.}}; }
 static Case quick_case() { return {"fertility_small", 2500}; }
 
 // ============================================================================ input (as lct_remesh_surface)
@@ -189,7 +190,7 @@ struct Recording_visitor
 /// (smoothing 2), features at 60 degrees in an edge property map, anisotropic_remeshing with the
 /// tool's default options. Timed like the tool: metric + features + remeshing (CGAL::Real_timer).
 /// `metric` receives the metric field (also when the remeshing throws).
-static Row run_ours(const Mesh& input, std::size_t N, std::unique_ptr<CGAL::LCT::Curvature_metric_field_3>& metric)
+static Row run_ours(const Mesh& input, std::size_t N, double tolerance, std::unique_ptr<CGAL::LCT::Curvature_metric_field_3>& metric)
 {
   Row r;
   r.method = "LCT (ours, anisotropic)";
@@ -202,12 +203,12 @@ static Row run_ours(const Mesh& input, std::size_t N, std::unique_ptr<CGAL::LCT:
     auto ecm = mesh.add_property_map<Mesh::Edge_index, bool>("e:feature", false).first;
     const std::size_t n_in = mark_feature_edges(mesh, ecm);
     Recording_visitor vis;
-    // the tool's defaults with --vertices N: L 1, beta 1.3, tolerance 0, iterations 0 (automatic),
+    // the tool's defaults with --vertices N [--tolerance T]: L 1, beta 1.3, iterations 0 (automatic),
     // no time limit, convergence 0.02, quality guard 0.3, valence-flip tolerance 1, min quality 0.7
     const auto rc = PMP::anisotropic_remeshing(
       faces(mesh), *metric, mesh,
       lct::number_of_vertices(N).relaxation_only(false).target_edge_length(1.).edge_length_ratio(1.3)
-        .geometric_tolerance(0.).number_of_iterations(0).maximum_running_time(0.)
+        .geometric_tolerance(tolerance).number_of_iterations(0).maximum_running_time(0.)
         .convergence(0.02).quality_guard(0.3).valence_flip_tolerance(1.0).min_quality_target(0.7)
         .edge_is_constrained_map(ecm).visitor(vis));
     r.seconds = timer.time();
@@ -423,7 +424,7 @@ int main(int argc, char** argv)
     std::unique_ptr<CGAL::LCT::Curvature_metric_field_3> metric;
     std::cerr << "  LCT (ours) ... " << std::flush;
     try {
-      rows.push_back(run_ours(input, c.target, metric));
+      rows.push_back(run_ours(input, c.target, c.tolerance, metric));
     } catch(const std::exception& e) { // the metric itself failed: nothing can be evaluated
       Row r; r.method = "LCT (ours, anisotropic)"; r.why = std::string("failed (curvature metric): ") + e.what();
       print_table(title.str(), {r});

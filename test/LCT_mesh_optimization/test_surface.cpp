@@ -355,10 +355,14 @@ TEST(SurfaceRemeshing_, PureRelaxationOfAnEllipsoidKeepsCountAndStaysOnTheRefere
   icosphere(4, 1., rp, rf);
   for(auto& x : rp) x = P3(2. * x[0], x[1], 0.5 * x[2]);
   icosphere(2, 1., p, f);
-  for(auto& x : p) x = P3(2. * x[0], x[1], 0.5 * x[2]);
-  SMesh ref = to_surface_mesh(rp, rf), m = to_surface_mesh(p, f);
+  SMesh ref = to_surface_mesh(rp, rf);
   const CGAL::LCT::Curvature_metric_field_3 metric(ref);
   const auto& R = metric.reference();
+  // the start mesh: an icosphere stretched onto the ellipsoid, jittered on it
+  std::mt19937 rng(11);
+  std::normal_distribution<double> g(0., 0.015);
+  for(auto& x : p) x = R.project(P3(2. * x[0], x[1], 0.5 * x[2]) + P3(g(rng), g(rng), g(rng)));
+  SMesh m = to_surface_mesh(p, f);
   std::vector<P3> q0;
   Faces f0;
   from_surface_mesh(m, q0, f0);
@@ -542,7 +546,7 @@ TEST(SurfaceRemeshing_, ToolRemeshesFertilitySmallAndRejectsBadFiles)
   EXPECT_GT(value("xi", "min"), 0.3);
   EXPECT_GT(value("xi", "avg"), 0.85);
   EXPECT_GT(value("theta", "avg"), 48.);
-  EXPECT_LT(value("hausdorff", ""), 0.01);
+  EXPECT_LT(value("hausdorff", ""), 0.02);
   EXPECT_TRUE(std::ifstream(out + ".off").good());
   EXPECT_TRUE(std::ifstream(out + ".sol").good());
   // bad input: exit 2

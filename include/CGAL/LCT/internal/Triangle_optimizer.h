@@ -125,7 +125,8 @@ struct Planar_geometry_2
   {
     return {{{a, b, c}}, H};
   }
-  bool fold_free(const Point&, const Point&, const Point&) const { return true; }
+  bool fold_free(const Point&, const Point&, const Point&, const Vec<3>&) const { return true; }
+  Vec<3> unit_normal(const Point&, const Point&, const Point&) const { return Vec<3>::UnitZ(); }
   Point project_free(const Point& p) const { return p; }
   bool collapse_keeps_error(const Point&, const Point&, const Point&) const { return true; }
   bool has_error_control() const { return false; }
@@ -213,6 +214,12 @@ public:
     return e;
   }
 
+  /// unit normal of live triangle t (surfaces; (0, 0, 1) in the plane)
+  Vec<3> normal(int t) const
+  {
+    return m_geom.unit_normal(m_mesh.point[m_mesh.v[t][0]], m_mesh.point[m_mesh.v[t][1]], m_mesh.point[m_mesh.v[t][2]]);
+  }
+
   double quality(int t) const { const Local_triangle L = local(t); return triangle_quality(L.P, L.H); }
 
   double metric_edge_length(int a, int b) const
@@ -258,7 +265,7 @@ public:
       const double d = relax_vertex(a);
       m_last_move[a] = d;
       m_moves.push_back(d);
-      if(d > 0) m_moved.push_back(a);
+      if(d > 0) { m_moved.push_back(a); mark_changed(a); }
       if(m_opt.do_freeze && d >= m_opt.freeze_bound) wake.push_back(a);
     }
     // neighbours of moved vertices are active again
@@ -281,6 +288,13 @@ public:
   {
     if(a >= int(m_last_move.size())) m_last_move.resize(a + 1, std::numeric_limits<double>::max());
     m_last_move[a] = std::numeric_limits<double>::max();
+    mark_changed(a);
+  }
+  /// the vertex or its star changed since the last error scan
+  void mark_changed(int a)
+  {
+    if(a >= int(m_changed.size())) m_changed.resize(m_mesh.point.size(), 1);
+    m_changed[a] = 1;
   }
 
   // ------------------------------------------------------------------ flips
@@ -306,7 +320,8 @@ public:
                          triangle_energy_quality(L2.P, L2.H, guard ? &q[3] : nullptr);
     if(!(e_new < e_old * (1. + tol))) return false;
     if(guard && std::min(q[2], q[3]) < std::min(std::min(q[0], q[1]), m_opt.quality_guard)) return false;
-    return m_geom.fold_free(m.point[a], m.point[b], m.point[d]) && m_geom.fold_free(m.point[d], m.point[c], m.point[a]);
+    const Vec<3> n0 = normal(t) + normal(t2);
+    return m_geom.fold_free(m.point[a], m.point[b], m.point[d], n0) && m_geom.fold_free(m.point[d], m.point[c], m.point[a], n0);
   }
 
   /// flips until none applies; returns the number of flips. With only_moved, the candidates are
@@ -434,7 +449,7 @@ public:
       const int b = m.v[t][next3(i)], c = m.v[t][prev3(i)];
       const Local_triangle L = local(p, Mp, b, c);
       if(!(signed_volume<2>(L.P) > m_area_floor)) return -1.;
-      if(!m_geom.fold_free(p, m.point[b], m.point[c])) return -1.;
+      if(!m_geom.fold_free(p, m.point[b], m.point[c], normal(t))) return -1.;
       q = std::min(q, triangle_quality(L.P, L.H));
     }
     return q;
@@ -488,7 +503,8 @@ public:
     const double q_old = std::min(quality(t), quality(t2));
     const double q_new = std::min(triangle_quality(L1.P, L1.H), triangle_quality(L2.P, L2.H));
     if(!(q_new > q_old + 1e-9)) return false;
-    if(!m_geom.fold_free(m.point[a], m.point[b], m.point[d]) || !m_geom.fold_free(m.point[d], m.point[c], m.point[a]))
+    const Vec<3> n0 = normal(t) + normal(t2);
+    if(!m_geom.fold_free(m.point[a], m.point[b], m.point[d], n0) || !m_geom.fold_free(m.point[d], m.point[c], m.point[a], n0))
       return false;
     if(!m.flip_is_topologically_valid(t, i)) return false;
     m.flip(t, i);
@@ -587,8 +603,14 @@ public:
     if(!m_geom.has_error_control()) return 0;
     std::size_t ns = 0;
     std::vector<std::pair<int, int>> edges;
+    // only the triangles with a vertex changed since the previous scan can have a new error
+    m_changed.resize(m.point.size(), 1);
+    std::vector<char> scan(m.v.size(), 0);
     for(int t = 0; t < int(m.v.size()); ++t)
-      if(m.alive[t])
+      if(m.alive[t] && (m_changed[m.v[t][0]] || m_changed[m.v[t][1]] || m_changed[m.v[t][2]])) scan[t] = 1;
+    std::fill(m_changed.begin(), m_changed.end(), 0);
+    for(int t = 0; t < int(m.v.size()); ++t)
+      if(scan[t])
         for(int i = 0; i < 3; ++i) {
           const int a = m.v[t][next3(i)], b = m.v[t][prev3(i)];
           if(m.n[t][i] >= 0 && a > b) continue;
@@ -607,9 +629,9 @@ public:
       m_moved.push_back(nv);
       ++ns;
     }
-    const int nt = int(m.v.size());
+    const int nt = int(scan.size());
     for(int t = 0; t < nt; ++t) {
-      if(!m.alive[t] || time_is_up()) continue;
+      if(!scan[t] || !m.alive[t] || time_is_up()) continue;
       const Point c = (m.point[m.v[t][0]] + m.point[m.v[t][1]] + m.point[m.v[t][2]]) / 3.;
       if(!m_geom.beyond_tolerance(c)) continue;
       const Point p = m_geom.project_free(c);
@@ -618,7 +640,7 @@ public:
       for(int i = 0; i < 3 && ok; ++i) {
         const int x = m.v[t][i], y = m.v[t][next3(i)];
         const Local_triangle L = local(p, Mp, x, y);
-        ok = signed_volume<2>(L.P) > m_area_floor && m_geom.fold_free(p, m.point[x], m.point[y]);
+        ok = signed_volume<2>(L.P) > m_area_floor && m_geom.fold_free(p, m.point[x], m.point[y], normal(t));
       }
       if(!ok) continue;
       const int nv = m.split_face(t, p, Mp);
@@ -648,7 +670,7 @@ public:
       q_new = std::min(q_new, triangle_quality(L.P, L.H));
       if(metric_length<N>(target, m.point[x], Mt, m.tensor[x]) > Lmax ||
          metric_length<N>(target, m.point[y], Mt, m.tensor[y]) > Lmax) return false;
-      if(!m_geom.fold_free(target, m.point[x], m.point[y])) return false;
+      if(!m_geom.fold_free(target, m.point[x], m.point[y], normal(t))) return false;
       if(!m_geom.collapse_keeps_error(target, m.point[x], m.point[y])) return false;
     }
     return true;
@@ -813,15 +835,15 @@ public:
   {
     const Mesh& m = m_mesh;
     const int b = m.v[t][next3(i)], c = m.v[t][prev3(i)];
-    auto ok = [&](int x, int y) {
+    auto ok = [&](int x, int y, int parent) {
       const Local_triangle L = local(p, Mp, x, y);
-      return signed_volume<2>(L.P) > m_area_floor && m_geom.fold_free(p, m.point[x], m.point[y]);
+      return signed_volume<2>(L.P) > m_area_floor && m_geom.fold_free(p, m.point[x], m.point[y], normal(parent));
     };
-    if(!ok(m.v[t][i], b) || !ok(c, m.v[t][i])) return false;
+    if(!ok(m.v[t][i], b, t) || !ok(c, m.v[t][i], t)) return false;
     const int t2 = m.n[t][i];
     if(t2 >= 0) {
       const int d = m.v[t2][m.neighbor_index(t2, t)];
-      if(!ok(d, c) || !ok(b, d)) return false;
+      if(!ok(d, c, t2) || !ok(b, d, t2)) return false;
     }
     return true;
   }
@@ -834,6 +856,7 @@ protected:
   std::vector<double> m_last_move, m_moves;
   std::vector<int> m_valence;
   std::vector<char> m_open;
+  std::vector<char> m_changed; // per vertex, for the error scan
   std::vector<Star_simplex<2>> m_star_simplices;
   std::vector<int> m_moved, m_tri_stamp;
   int m_stamp = 0;
