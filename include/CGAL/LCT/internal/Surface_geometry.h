@@ -238,12 +238,7 @@ struct Surface_geometry
     if(!(n.dot(old_normal) > cos_fold * ln * lo)) return false;
     return n.dot(reference.normal((a + b + c) / 3.)) > cos_fold * ln;
   }
-  Vec<3> unit_normal(const Point& a, const Point& b, const Point& c) const
-  {
-    const Vec<3> n = (b - a).cross(c - a);
-    const double l = n.norm();
-    return l > 0 ? Vec<3>(n / l) : Vec<3>::Zero();
-  }
+  Vec<3> area_normal(const Point& a, const Point& b, const Point& c) const { return (b - a).cross(c - a); }
   Point project_free(const Point& p) const { return reference.project(p); }
   /// a collapse may not create a triangle whose centre or edge midpoints leave the tolerance
   bool collapse_keeps_error(const Point& t, const Point& x, const Point& y) const

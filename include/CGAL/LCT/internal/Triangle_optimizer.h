@@ -126,7 +126,7 @@ struct Planar_geometry_2
     return {{{a, b, c}}, H};
   }
   bool fold_free(const Point&, const Point&, const Point&, const Vec<3>&) const { return true; }
-  Vec<3> unit_normal(const Point&, const Point&, const Point&) const { return Vec<3>::UnitZ(); }
+  Vec<3> area_normal(const Point&, const Point&, const Point&) const { return Vec<3>::UnitZ(); }
   Point project_free(const Point& p) const { return p; }
   bool collapse_keeps_error(const Point&, const Point&, const Point&) const { return true; }
   bool has_error_control() const { return false; }
@@ -214,10 +214,17 @@ public:
     return e;
   }
 
-  /// unit normal of live triangle t (surfaces; (0, 0, 1) in the plane)
+  /// area-weighted normal of live triangle t (surfaces; (0, 0, 1) in the plane): sums of them
+  /// are dominated by the large triangles, so a sliver's unreliable normal does not block its repair
   Vec<3> normal(int t) const
   {
-    return m_geom.unit_normal(m_mesh.point[m_mesh.v[t][0]], m_mesh.point[m_mesh.v[t][1]], m_mesh.point[m_mesh.v[t][2]]);
+    return m_geom.area_normal(m_mesh.point[m_mesh.v[t][0]], m_mesh.point[m_mesh.v[t][1]], m_mesh.point[m_mesh.v[t][2]]);
+  }
+  Vec<3> star_normal(const std::vector<int>& star) const
+  {
+    Vec<3> n = Vec<3>::Zero();
+    for(int t : star) n += normal(t);
+    return n;
   }
 
   double quality(int t) const { const Local_triangle L = local(t); return triangle_quality(L.P, L.H); }
@@ -444,12 +451,13 @@ public:
   {
     const Mesh& m = m_mesh;
     double q = 1.;
+    const Vec<3> n0 = star_normal(m_star);
     for(int t : m_star) {
       const int i = m.index_in(t, a);
       const int b = m.v[t][next3(i)], c = m.v[t][prev3(i)];
       const Local_triangle L = local(p, Mp, b, c);
       if(!(signed_volume<2>(L.P) > m_area_floor)) return -1.;
-      if(!m_geom.fold_free(p, m.point[b], m.point[c], normal(t))) return -1.;
+      if(!m_geom.fold_free(p, m.point[b], m.point[c], n0)) return -1.;
       q = std::min(q, triangle_quality(L.P, L.H));
     }
     return q;
@@ -656,7 +664,8 @@ public:
   /// star of `v` (removed or kept) that do not contain the other end point, as they will be with
   /// v at target: orientation above the area floor, no new edge longer than beta L (which also
   /// prevents split/collapse cycles); lowers q_new to their smallest quality.
-  bool collapsed_star_is_valid(int v, int other, const Point& target, const Tensor& Mt, double& q_new)
+  bool collapsed_star_is_valid(int v, int other, const Point& target, const Tensor& Mt, double& q_new,
+                               const Vec<3>& n0)
   {
     Mesh& m = m_mesh;
     const double Lmax = m_opt.edge_length_ratio * m_opt.target_edge_length;
@@ -670,7 +679,7 @@ public:
       q_new = std::min(q_new, triangle_quality(L.P, L.H));
       if(metric_length<N>(target, m.point[x], Mt, m.tensor[x]) > Lmax ||
          metric_length<N>(target, m.point[y], Mt, m.tensor[y]) > Lmax) return false;
-      if(!m_geom.fold_free(target, m.point[x], m.point[y], normal(t))) return false;
+      if(!m_geom.fold_free(target, m.point[x], m.point[y], n0)) return false;
       if(!m_geom.collapse_keeps_error(target, m.point[x], m.point[y])) return false;
     }
     return true;
@@ -683,12 +692,14 @@ public:
     if(!m.collapse_is_topologically_valid(a, b, m_star, m_nbrs, m_nbrs2)) return false;
     const Tensor Mt = metric_at(target);
     double q_old = 1., q_new = 1.;
+    Vec<3> n0 = Vec<3>::Zero();
     for(int v : {a, b}) {
       m.star(v, m_star);
       for(int t : m_star) q_old = std::min(q_old, quality(t));
+      n0 += star_normal(m_star);
     }
-    if(!collapsed_star_is_valid(a, b, target, Mt, q_new)) return false;
-    if(target != m.point[b] && !collapsed_star_is_valid(b, a, target, Mt, q_new)) return false;
+    if(!collapsed_star_is_valid(a, b, target, Mt, q_new, n0)) return false;
+    if(target != m.point[b] && !collapsed_star_is_valid(b, a, target, Mt, q_new, n0)) return false;
     if(m_opt.quality_guard > 0 && q_new < std::min(q_old, m_opt.quality_guard)) return false;
     if(m_geom.has_error_control()) {
       // the removed point(s) must stay within the tolerance of the new fan (otherwise the collapse
