@@ -99,7 +99,11 @@ Mesh_optimization_return_code remesh_surface_arrays(std::vector<Vec<3>>& points,
   } else {
     const double est = estimate_surface_vertex_count(reference, metric, o.target_edge_length);
     if(!(est > 0)) throw Invalid_input_error("the metric integrates to zero over the surface");
-    rc = run_with_vertex_target(m, double(target_vertices) / est, o, target_vertices, stats,
+    // the integral counts ideal unit triangles; the regularised meshes come out about 9% denser
+    // (measured on fertility, fandisk, rocker-arm: +8 to +10% at the first attempt), so the first
+    // scale is corrected by that much, which usually saves the second run
+    const double density_correction = 0.91;
+    rc = run_with_vertex_target(m, density_correction * double(target_vertices) / est, o, target_vertices, stats,
                                 [&](Triangle_mesh<3>& mm, double scale, const Optimizer_options& oa, Optimizer_statistics& st) {
                                   const Scaled_metric_field<MetricField> scaled(metric, scale);
                                   const Surface_geometry<Scaled_metric_field<MetricField>> geom(scaled, reference, tolerance);
@@ -271,7 +275,6 @@ Mesh_optimization_return_code anisotropic_remeshing(const FaceRange& face_range,
   typedef boost::graph_traits<PolygonMesh> GT;
   typedef typename GT::vertex_descriptor vd;
   typedef typename GT::edge_descriptor ed;
-  typedef typename GT::halfedge_descriptor hd;
 
   if(std::size_t(std::distance(std::begin(face_range), std::end(face_range))) != std::size_t(num_faces(pmesh)))
     throw LCT::Invalid_input_error("anisotropic_remeshing: the face range must hold every face of the mesh (patch remeshing is not supported)");
@@ -353,7 +356,6 @@ Mesh_optimization_return_code anisotropic_remeshing(const FaceRange& face_range,
       if(h.second) put(ecm, edge(h.first, pmesh), true);
     }
   }
-  (void)sizeof(hd);
   return rc;
 }
 
