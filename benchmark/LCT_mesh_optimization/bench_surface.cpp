@@ -12,7 +12,7 @@
 #include <CGAL/Polygon_mesh_processing/anisotropic_remeshing.h>
 #include <CGAL/LCT/Curvature_metric_field_3.h>
 #include <CGAL/LCT/Quality_report_surface.h>
-#include <CGAL/LCT/internal/Surface_domain.h>
+#include <CGAL/LCT/IO/Surface_mesh_input.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -63,60 +63,11 @@ static Case quick_case() { return {"fertility_small", 2500}; }
 
 // ============================================================================ input (as lct_remesh_surface)
 
-/// reads a triangle surface, validated (manifold, oriented, no degenerate face) before conversion;
-/// the same as lct_remesh_surface's read_surface (polygon-soup formats)
-static void read_surface(const std::string& file, Mesh& m)
-{
-  std::vector<Eigen::Vector3d> p;
-  std::vector<std::array<int, 3>> f;
-  std::vector<Point_3> pts;
-  std::vector<std::vector<std::size_t>> polys;
-  {
-    std::ifstream test(file);
-    if(!test) throw Invalid_input_error("cannot open " + file);
-  }
-  if(!CGAL::IO::read_polygon_soup(file, pts, polys) || pts.empty())
-    throw Invalid_input_error("cannot read " + file + " as a surface");
-  for(const auto& q : pts) p.emplace_back(q.x(), q.y(), q.z());
-  for(std::size_t i = 0; i < polys.size(); ++i) {
-    if(polys[i].size() != 3)
-      throw Invalid_input_error(file + ": face " + std::to_string(i) + " has " + std::to_string(polys[i].size()) +
-                                " vertices (triangles only)");
-    f.push_back({{int(polys[i][0]), int(polys[i][1]), int(polys[i][2])}});
-  }
-  try {
-    CGAL::LCT::internal::Triangle_mesh<3> check;
-    CGAL::LCT::internal::build_surface_mesh(p, f, {}, {}, check);
-  } catch(const Invalid_input_error& e) {
-    throw Invalid_input_error(file + ": " + e.what());
-  }
-  m.clear();
-  std::vector<Mesh::Vertex_index> vid;
-  for(const auto& x : p) vid.push_back(m.add_vertex(Point_3(x[0], x[1], x[2])));
-  for(const auto& t : f)
-    if(m.add_face(vid[t[0]], vid[t[1]], vid[t[2]]) == Mesh::null_face())
-      throw Invalid_input_error(file + ": the faces do not form an oriented 2-manifold");
-  for(auto v : vid)
-    if(m.is_isolated(v)) m.remove_vertex(v);
-  m.collect_garbage();
-}
-
-/// marks in `ecm` the edges of `mesh` whose face normals differ by at least `feature_angle`
-/// degrees (and border edges), exactly as lct_remesh_surface does; returns their number
+/// marks the features exactly as lct_remesh_surface does; returns their number
 template <typename ECM>
 static std::size_t mark_feature_edges(const Mesh& mesh, ECM& ecm)
 {
-  std::vector<Eigen::Vector3d> p0;
-  std::vector<std::array<int, 3>> f0;
-  CGAL::LCT::Curvature_metric_field_3::to_arrays(mesh, p0, f0);
-  for(const auto& e : CGAL::LCT::internal::detect_feature_edges(p0, f0, feature_angle)) {
-    const auto h = mesh.halfedge(Mesh::Vertex_index(e.first), Mesh::Vertex_index(e.second));
-    if(h != Mesh::null_halfedge()) ecm[mesh.edge(h)] = true;
-  }
-  std::size_t n = 0;
-  for(auto e : mesh.edges())
-    if(ecm[e]) ++n;
-  return n;
+  return CGAL::LCT::IO::mark_feature_edges(mesh, ecm, feature_angle);
 }
 
 template <typename ECM>
@@ -414,7 +365,7 @@ int main(int argc, char** argv)
     std::vector<Row> rows;
     Mesh input;
     try {
-      read_surface(file, input);
+      CGAL::LCT::IO::read_triangle_surface(file, input);
     } catch(const std::exception& e) {
       Row r; r.method = "(input)"; r.why = std::string("failed: ") + e.what();
       print_table(title.str(), {r});

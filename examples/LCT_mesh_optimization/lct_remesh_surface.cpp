@@ -6,7 +6,7 @@
 #include <CGAL/LCT/Curvature_metric_field_3.h>
 #include <CGAL/LCT/Quality_report_surface.h>
 #include <CGAL/LCT/IO/Medit.h>
-#include <CGAL/LCT/internal/Surface_domain.h>
+#include <CGAL/LCT/IO/Surface_mesh_input.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -73,50 +73,6 @@ static bool ends_with(const std::string& s, const std::string& e)
   return true;
 }
 
-/// reads a triangle surface, validated (manifold, oriented, no degenerate face) before conversion
-static void read_surface(const std::string& file, Mesh& m)
-{
-  std::vector<Eigen::Vector3d> p;
-  std::vector<std::array<int, 3>> f;
-  if(ends_with(file, ".mesh")) {
-    const CGAL::LCT::IO::Medit_mesh mm = CGAL::LCT::IO::read_medit_mesh(file);
-    for(const auto& v : mm.vertices) p.emplace_back(v[0], v[1], v[2]);
-    f = mm.triangles;
-  } else {
-    std::vector<Point_3> pts;
-    std::vector<std::vector<std::size_t>> polys;
-    {
-      std::ifstream test(file);
-      if(!test) throw Invalid_input_error("cannot open " + file);
-    }
-    if(!CGAL::IO::read_polygon_soup(file, pts, polys) || pts.empty())
-      throw Invalid_input_error("cannot read " + file + " as a surface (OFF, OBJ, PLY, STL or .mesh)");
-    for(const auto& q : pts) p.emplace_back(q.x(), q.y(), q.z());
-    for(std::size_t i = 0; i < polys.size(); ++i) {
-      if(polys[i].size() != 3)
-        throw Invalid_input_error(file + ": face " + std::to_string(i) + " has " + std::to_string(polys[i].size()) +
-                                  " vertices (triangles only)");
-      f.push_back({{int(polys[i][0]), int(polys[i][1]), int(polys[i][2])}});
-    }
-  }
-  try {
-    CGAL::LCT::internal::Triangle_mesh<3> check;
-    CGAL::LCT::internal::build_surface_mesh(p, f, {}, {}, check);
-  } catch(const Invalid_input_error& e) {
-    throw Invalid_input_error(file + ": " + e.what());
-  }
-  m.clear();
-  std::vector<Mesh::Vertex_index> vid;
-  for(const auto& x : p) vid.push_back(m.add_vertex(Point_3(x[0], x[1], x[2])));
-  for(const auto& t : f)
-    if(m.add_face(vid[t[0]], vid[t[1]], vid[t[2]]) == Mesh::null_face())
-      throw Invalid_input_error(file + ": the faces do not form an oriented 2-manifold");
-  // drop isolated vertices
-  for(auto v : vid)
-    if(m.is_isolated(v)) m.remove_vertex(v);
-  m.collect_garbage();
-}
-
 int main(int argc, char** argv)
 {
   std::string reference_file, initial_file, out_file, report_file, sol_file;
@@ -163,8 +119,8 @@ int main(int argc, char** argv)
     if(reference_file.empty()) { usage(std::cerr); throw Invalid_input_error("--reference FILE is required"); }
 
     Mesh reference, mesh;
-    read_surface(reference_file, reference);
-    if(!initial_file.empty()) read_surface(initial_file, mesh);
+    CGAL::LCT::IO::read_triangle_surface(reference_file, reference);
+    if(!initial_file.empty()) CGAL::LCT::IO::read_triangle_surface(initial_file, mesh);
     else mesh = reference;
     if(!quiet) std::cerr << "reference " << reference_file << ": " << reference.number_of_vertices() << " vertices; start mesh "
                          << mesh.number_of_vertices() << " vertices\n";
@@ -173,15 +129,7 @@ int main(int argc, char** argv)
     const CGAL::LCT::Curvature_metric_field_3 metric(reference, smoothing);
     const double t_metric = timer.time();
     auto ecm = mesh.add_property_map<Mesh::Edge_index, bool>("e:feature", false).first;
-    {
-      std::vector<Eigen::Vector3d> p0;
-      std::vector<std::array<int, 3>> f0;
-      CGAL::LCT::Curvature_metric_field_3::to_arrays(mesh, p0, f0);
-      for(const auto& e : CGAL::LCT::internal::detect_feature_edges(p0, f0, angle)) {
-      const auto h = mesh.halfedge(Mesh::Vertex_index(e.first), Mesh::Vertex_index(e.second));
-      if(h != Mesh::null_halfedge()) ecm[mesh.edge(h)] = true;
-      }
-    }
+    CGAL::LCT::IO::mark_feature_edges(mesh, ecm, angle);
     std::size_t n_features_in = 0;
     for(auto e : mesh.edges()) if(ecm[e]) ++n_features_in;
     Progress progress;
