@@ -8,6 +8,7 @@
 // Progress goes to stderr, the tables to stdout. Everything runs on one thread; the peers run as
 // child processes inside the run, on files in a fresh temporary directory.
 
+#include "bench_format.h"
 #include <CGAL/lct_optimize_mesh_2.h>
 #include <CGAL/LCT/Paper_metric_fields_2.h>
 #include <CGAL/LCT/Quality_report_2.h>
@@ -584,19 +585,6 @@ static Row run_peer(const std::string& method, const Example& ex, const Metric& 
 
 // ============================================================================ printing
 
-static std::string fmt(double x, int prec)
-{
-  std::ostringstream os;
-  os << std::fixed << std::setprecision(prec) << x;
-  return os.str();
-}
-
-static std::string sci(double x)
-{
-  std::ostringstream os;
-  os << std::scientific << std::setprecision(3) << x;
-  return os.str();
-}
 
 static std::string ratio(double a, double b, int prec = 2)
 {

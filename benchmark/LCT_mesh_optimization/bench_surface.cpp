@@ -9,6 +9,7 @@
 //
 // Progress goes to stderr, the tables to stdout. Everything runs on one thread.
 
+#include "bench_format.h"
 #include <CGAL/Polygon_mesh_processing/anisotropic_remeshing.h>
 #include <CGAL/LCT/Curvature_metric_field_3.h>
 #include <CGAL/LCT/Quality_report_surface.h>
@@ -91,19 +92,6 @@ struct Row
   CGAL::LCT::Quality_report_surface q;
 };
 
-static std::string fmt(double x, int prec)
-{
-  std::ostringstream os;
-  os << std::fixed << std::setprecision(prec) << x;
-  return os.str();
-}
-
-static std::string sci(double x)
-{
-  std::ostringstream os;
-  os << std::scientific << std::setprecision(3) << x;
-  return os.str();
-}
 
 static const char* rc_name(CGAL::Mesh_optimization_return_code rc)
 {

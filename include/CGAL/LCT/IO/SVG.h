@@ -43,12 +43,15 @@ struct Svg_options
 
 namespace internal {
 
-// fixed-point with at most 2 decimals, locale independent, trailing zeros trimmed
-inline std::string svg_num(double x)
+// fixed-point with at most `decimals` decimals (default 2), locale independent, trailing zeros
+// trimmed
+inline std::string svg_num(double x, int decimals = 2)
 {
   if(!std::isfinite(x))
     x = 0;
-  const double r = std::round(x * 100.0);
+  long long scale = 1;
+  for(int i = 0; i < decimals; ++i) scale *= 10;
+  const double r = std::round(x * double(scale));
   if(std::fabs(r) > 9.0e15)
     return "0";
   long long v = static_cast<long long>(r);
@@ -57,13 +60,17 @@ inline std::string svg_num(double x)
     s += '-';
     v = -v;
   }
-  s += std::to_string(v / 100);
-  const long long f = v % 100;
+  s += std::to_string(v / scale);
+  long long f = v % scale;
   if(f != 0) {
+    std::string digits;
+    for(long long k = scale / 10; k >= 1; k /= 10) {
+      digits += static_cast<char>('0' + f / k);
+      f %= k;
+    }
+    while(!digits.empty() && digits.back() == '0') digits.pop_back();
     s += '.';
-    s += static_cast<char>('0' + f / 10);
-    if(f % 10 != 0)
-      s += static_cast<char>('0' + f % 10);
+    s += digits;
   }
   if(s == "-0")
     s = "0";

@@ -58,29 +58,8 @@ struct Surface_render_options
 
 namespace internal {
 
-// fixed-point with at most 1 decimal, locale independent, trailing ".0" trimmed
-inline std::string render_num(double x)
-{
-  if(!std::isfinite(x))
-    x = 0;
-  const double r = std::round(x * 10.0);
-  if(std::fabs(r) > 9.0e15)
-    return "0";
-  long long v = static_cast<long long>(r);
-  std::string s;
-  if(v < 0) {
-    s += '-';
-    v = -v;
-  }
-  s += std::to_string(v / 10);
-  if(v % 10 != 0) {
-    s += '.';
-    s += static_cast<char>('0' + v % 10);
-  }
-  if(s == "-0")
-    s = "0";
-  return s;
-}
+// fixed-point with at most 1 decimal (svg_num of SVG.h)
+inline std::string render_num(double x) { return svg_num(x, 1); }
 
 inline std::string render_g3(double v)
 {
