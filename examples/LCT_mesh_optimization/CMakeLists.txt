@@ -3,5 +3,7 @@ foreach(prog lct_mesh_2 lct_optimize_cdt_2 lct_mesh_polygon_2 lct_remesh_surface
   add_executable(${prog} ${prog}.cpp)
   target_link_libraries(${prog} PRIVATE CGAL::LCT)
 endforeach()
+add_executable(lct_mesh_3 lct_mesh_3.cpp)
+target_link_libraries(lct_mesh_3 PRIVATE CGAL::LCT LCT::TetGen)
 get_filename_component(LCT_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/data" ABSOLUTE)
 target_compile_definitions(anisotropic_remeshing_example PRIVATE LCT_SHARED_DATA_DIR="${LCT_SHARED_DATA_DIR}")

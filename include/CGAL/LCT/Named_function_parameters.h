@@ -22,7 +22,8 @@
   X(min_quality_target_t, min_quality_target, min_quality_target)                        \
   X(feature_angle_t,      feature_angle,      feature_angle)                             \
   X(geometric_tolerance_t, geometric_tolerance, geometric_tolerance)                     \
-  X(reference_mesh_t,     reference_mesh,     reference_mesh)
+  X(reference_mesh_t,     reference_mesh,     reference_mesh)                            \
+  X(sliver_bound_t,       sliver_bound,       sliver_bound)
 #if CGAL_VERSION_NR < CGAL_VERSION_NUMBER(6,0,0)   // CGAL 6 defines these, same tag names
 #  define CGAL_LCT_MESH_3_NP(X) X(convergence_ratio_t, convergence_ratio, convergence) \
      X(vertex_freeze_bound_t, vertex_freeze_bound, freeze_bound) X(freeze_t, freeze, do_freeze)

@@ -9,6 +9,7 @@
 #include <CGAL/LCT/internal/core.h>
 #include <CGAL/LCT/internal/metric_tensors.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <sstream>
@@ -32,6 +33,7 @@ struct Quality_report_3
 {
   std::size_t vertices = 0, tetrahedra = 0;
   Quality_statistics theta, rho;
+  Quality_statistics edge_length; ///< metric edge lengths (Section 2's approximation)
   std::size_t slivers = 0, inverted = 0;
   double sliver_bound = 15.;
   double lct_energy = 0.;
@@ -47,6 +49,7 @@ struct Quality_report_3
     os << "{\n  \"vertices\": " << vertices << ",\n  \"tetrahedra\": " << tetrahedra << ",\n";
     theta.write_json(os, "dihedral_min");
     rho.write_json(os, "radius_edge");
+    edge_length.write_json(os, "edge_length");
     os << "  \"sliver_bound_deg\": " << sliver_bound << ",\n  \"slivers\": " << slivers << ",\n";
     os << "  \"inverted\": " << inverted << ",\n  \"lct_energy\": " << lct_energy << ",\n";
     os << "  \"dihedral_histogram_bin_deg\": " << histogram_bin << ",\n  \"dihedral_histogram\": [";
@@ -149,6 +152,18 @@ Quality_report_3 compute_quality_report_3(const std::vector<Eigen::Vector3d>& pt
     r.tet_theta[t] = mn;
     r.tet_rho[t] = rho;
     if(mn <= sliver_bound) ++r.slivers;
+  }
+  {
+    std::vector<std::pair<int, int>> edges;
+    for(const auto& t : tets)
+      for(int i = 0; i < 4; ++i)
+        for(int j = i + 1; j < 4; ++j) edges.push_back({std::min(t[i], t[j]), std::max(t[i], t[j])});
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    std::vector<double> len;
+    len.reserve(edges.size());
+    for(const auto& e : edges) len.push_back(metric_length<3>(pts[e.first], pts[e.second], M[e.first], M[e.second]));
+    r.edge_length = Quality_statistics::of(len);
   }
   r.theta = Quality_statistics::of(r.tet_theta);
   r.rho = Quality_statistics::of(r.tet_rho);

@@ -878,14 +878,14 @@ protected:
 };
 
 /// Vertex-count targeting shared by every domain: `run(mesh, scale, options, stats)` optimises
-/// `mesh` for the metric scaled by `scale` (the vertex count grows like the scale for a triangle
-/// mesh). Starting from `scale0`, the scale is corrected from the measured count until within 4%
+/// `mesh` for the metric scaled by `scale` (the vertex count grows like scale^(d/2) in dimension
+/// d: `exponent` = 2/d corrects the scale). Starting from `scale0`, the scale is corrected from the measured count until within 4%
 /// of `target_vertices` (at most three runs, each from the initial mesh: the regularisation
 /// window has hysteresis; the closest result is kept). `stats` is summed over the runs.
 template <typename Mesh, typename Run>
 Mesh_optimization_return_code run_with_vertex_target(Mesh& mesh, double scale0, const Optimizer_options& o,
                                                      std::size_t target_vertices, Optimizer_statistics* stats,
-                                                     const Run& run)
+                                                     const Run& run, double exponent = 1.)
 {
   Mesh_optimization_return_code rc = MESH_OPTIMIZATION_UNKNOWN_ERROR;
   Real_timer timer;
@@ -916,7 +916,7 @@ Mesh_optimization_return_code run_with_vertex_target(Mesh& mesh, double scale0, 
       if(stats) stats->final_scale = scale;
     }
     if(std::abs(err) <= 0.04 || rca == TIME_LIMIT_REACHED) break;
-    scale *= double(target_vertices) / nv;
+    scale *= std::pow(double(target_vertices) / nv, exponent);
   }
   mesh = best;
   return rc;

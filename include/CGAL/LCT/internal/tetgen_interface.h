@@ -1,0 +1,85 @@
+// Copyright (c) 2026 LCT_mesh_optimization contributors. All rights reserved.
+// This file is part of the LCT_mesh_optimization package for CGAL.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s)     : LCT_mesh_optimization contributors
+#ifndef CGAL_LCT_INTERNAL_TETGEN_INTERFACE_H
+#define CGAL_LCT_INTERNAL_TETGEN_INTERFACE_H
+
+// TetGen 1.5 (Debian libtet1.5-dev; link with -ltet): constrained Delaunay tetrahedralisation of
+// a closed triangle surface with its vertices only on the boundary (switch Y: no Steiner point on
+// the boundary), the initial mesh of the paper's volume pipeline (Section 4).
+
+#ifndef TETLIBRARY
+#define TETLIBRARY
+#endif
+#include <tetgen.h>
+
+#include <CGAL/LCT/Exceptions.h>
+#include <CGAL/LCT/internal/core.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace LCT {
+namespace internal {
+
+/// Tetrahedralises the closed surface (points, faces). The first points.size() output points are
+/// the input points; TetGen may add interior Steiner points after them. Output tetrahedra are
+/// positively oriented.
+/// \throws Invalid_input_error when TetGen fails (for example on a self-intersecting surface)
+inline void tetgen_tetrahedralize_surface(const std::vector<Vec<3>>& points, const std::vector<std::array<int, 3>>& faces,
+                                          std::vector<Vec<3>>& out_points, std::vector<std::array<int, 4>>& out_tets,
+                                          const std::string& extra_switches = "")
+{
+  tetgenio in, out;
+  in.firstnumber = 0;
+  in.numberofpoints = int(points.size());
+  in.pointlist = new REAL[3 * points.size()];
+  for(std::size_t i = 0; i < points.size(); ++i)
+    for(int k = 0; k < 3; ++k) in.pointlist[3 * i + k] = points[i][k];
+  in.numberoffacets = int(faces.size());
+  in.facetlist = new tetgenio::facet[faces.size()];
+  in.facetmarkerlist = new int[faces.size()];
+  for(std::size_t f = 0; f < faces.size(); ++f) {
+    tetgenio::facet& fa = in.facetlist[f];
+    tetgenio::init(&fa);
+    fa.numberofpolygons = 1;
+    fa.polygonlist = new tetgenio::polygon[1];
+    tetgenio::init(&fa.polygonlist[0]);
+    fa.polygonlist[0].numberofvertices = 3;
+    fa.polygonlist[0].vertexlist = new int[3];
+    for(int k = 0; k < 3; ++k) fa.polygonlist[0].vertexlist[k] = faces[f][k];
+    in.facetmarkerlist[f] = 1;
+  }
+  std::string sw = "pYQ" + extra_switches;
+  std::vector<char> buf(sw.begin(), sw.end());
+  buf.push_back('\0');
+  try {
+    tetrahedralize(buf.data(), &in, &out);
+  } catch(int code) {
+    throw Invalid_input_error("TetGen could not tetrahedralise the boundary surface (error code " + std::to_string(code) +
+                              (code == 3 ? ": the surface self-intersects" : code == 1 ? ": out of memory" : "") + ")");
+  }
+  if(out.numberoftetrahedra <= 0) throw Invalid_input_error("TetGen produced no tetrahedron: empty domain");
+  out_points.resize(out.numberofpoints);
+  for(int i = 0; i < out.numberofpoints; ++i)
+    out_points[i] = Vec<3>(out.pointlist[3 * i], out.pointlist[3 * i + 1], out.pointlist[3 * i + 2]);
+  for(std::size_t i = 0; i < points.size() && i < out_points.size(); ++i)
+    if((out_points[i] - points[i]).norm() > 0)
+      throw Invalid_input_error("TetGen renumbered the input points (duplicate vertices in the surface?)");
+  out_tets.resize(out.numberoftetrahedra);
+  for(int t = 0; t < out.numberoftetrahedra; ++t) {
+    std::array<int, 4> T;
+    for(int k = 0; k < 4; ++k) T[k] = out.tetrahedronlist[out.numberofcorners * t + k] - out.firstnumber;
+    if(signed_volume<3>({{out_points[T[0]], out_points[T[1]], out_points[T[2]], out_points[T[3]]}}) < 0) std::swap(T[2], T[3]);
+    out_tets[t] = T;
+  }
+}
+
+} // namespace internal
+} // namespace LCT
+} // namespace CGAL
+
+#endif // CGAL_LCT_INTERNAL_TETGEN_INTERFACE_H

@@ -1,0 +1,493 @@
+// Volume pipeline (issue #3): the working tetrahedral mesh, its flips (2-3, 3-2, 4-4, boundary
+// 2-2), split/collapse, the relaxation with boundary sliding, the TetGen pipeline and the tool.
+// Property tests: energy never increases, nothing inverts, the mesh stays conforming with its
+// boundary faces bookkept, boundary vertices stay on the boundary, bad input gives clear errors.
+#include <CGAL/LCT/mesh_volume_3.h>
+#include <CGAL/LCT/Quality_report_3.h>
+#include <CGAL/LCT/Uniform_metric_field.h>
+#include <CGAL/LCT/Functor_metric_field.h>
+#include <CGAL/LCT/IO/Medit.h>
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <random>
+#include <set>
+#include <sys/wait.h>
+
+namespace {
+typedef Eigen::Vector3d P3;
+typedef Eigen::Matrix3d M3;
+typedef std::array<int, 4> Tet;
+using CGAL::LCT::internal::signed_volume;
+using CGAL::LCT::internal::Tet_mesh_3;
+using CGAL::LCT::internal::Volume_boundary_3;
+using CGAL::LCT::Invalid_input_error;
+
+struct Tet_grid
+{
+  std::vector<P3> pts;
+  std::vector<Tet> tets;
+};
+
+// n^3 cubes of the unit box, each split into the 6 Kuhn tetrahedra; interior vertices jittered
+Tet_grid kuhn_grid(int n, double jitter, unsigned seed)
+{
+  Tet_grid g;
+  auto id = [n](int i, int j, int k) { return (k * (n + 1) + j) * (n + 1) + i; };
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const double h = 1. / n;
+  for(int k = 0; k <= n; ++k)
+    for(int j = 0; j <= n; ++j)
+      for(int i = 0; i <= n; ++i) {
+        P3 p(i * h, j * h, k * h);
+        const bool interior = i > 0 && j > 0 && k > 0 && i < n && j < n && k < n;
+        if(interior) p += jitter * h * P3(u(rng), u(rng), u(rng));
+        g.pts.push_back(p);
+      }
+  const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  for(int k = 0; k < n; ++k)
+    for(int j = 0; j < n; ++j)
+      for(int i = 0; i < n; ++i)
+        for(const auto& pm : perms) {
+          int c[3] = {i, j, k};
+          Tet t;
+          t[0] = id(c[0], c[1], c[2]);
+          for(int s = 0; s < 3; ++s) {
+            c[pm[s]]++;
+            t[s + 1] = id(c[0], c[1], c[2]);
+          }
+          if(signed_volume<3>({{g.pts[t[0]], g.pts[t[1]], g.pts[t[2]], g.pts[t[3]]}}) < 0) std::swap(t[2], t[3]);
+          g.tets.push_back(t);
+        }
+  return g;
+}
+
+struct Aniso_metric
+{
+  double angle, ratio, scale;
+  M3 operator()(const P3& p) const
+  {
+    const double a = angle + 2. * p[0];
+    const P3 e = P3(std::cos(a), std::sin(a), 0.3).normalized();
+    return scale * (M3::Identity() + (ratio - 1.) * e * e.transpose());
+  }
+};
+
+typedef CGAL::LCT::internal::Tet_optimizer_3<CGAL::LCT::Uniform_metric_field<3>> Uniform_optimizer;
+
+double mesh_volume(const Tet_mesh_3& m)
+{
+  double v = 0.;
+  for(int t = 0; t < int(m.tet.size()); ++t)
+    if(m.alive[t]) v += m.volume(m.tet[t]);
+  return v;
+}
+
+// conforming (no face in more than two tets), positively oriented, and the bookkept boundary faces
+// are exactly the faces of one tetrahedron; every boundary vertex on its patch or curve
+void expect_valid(const Tet_mesh_3& m, const Volume_boundary_3& b)
+{
+  std::vector<P3> pts;
+  std::vector<Tet> tets;
+  m.export_arrays(pts, tets);
+  for(const Tet& t : tets) ASSERT_GT(signed_volume<3>({{pts[t[0]], pts[t[1]], pts[t[2]], pts[t[3]]}}), 0.);
+  std::map<std::array<int, 3>, int> count;
+  for(const Tet& t : tets)
+    for(int k = 0; k < 4; ++k) {
+      std::array<int, 3> f = {{t[(k + 1) % 4], t[(k + 2) % 4], t[(k + 3) % 4]}};
+      std::sort(f.begin(), f.end());
+      ASSERT_LE(++count[f], 2) << "non-conforming face";
+    }
+  std::size_t nb = 0;
+  for(const auto& kv : count) nb += kv.second == 1;
+  EXPECT_EQ(nb, m.boundary_face.size()) << "boundary bookkeeping";
+  std::vector<std::array<int, 3>> faces;
+  m.export_arrays(pts, tets, nullptr, &faces);
+  EXPECT_EQ(faces.size(), nb);
+  for(int v = 0; v < int(m.point.size()); ++v) {
+    if(!m.vertex_alive[v] || m.kind[v] == CGAL::LCT::internal::TET_INTERIOR || m.kind[v] == CGAL::LCT::internal::TET_CORNER)
+      continue;
+    EXPECT_LE(b.distance(m.kind[v], m.ref[v], m.point[v]), 1e-9 * b.diagonal()) << "vertex " << v << " left the boundary";
+  }
+}
+} // namespace
+
+TEST(Volume3_, MeanRatioIsOneForTheRegularTetrahedron)
+{
+  const CGAL::LCT::internal::Simplex_points<3> p = {{P3(1, 1, 1), P3(1, -1, -1), P3(-1, 1, -1), P3(-1, -1, 1)}};
+  const double s = signed_volume<3>(p) > 0 ? 1. : -1.;
+  EXPECT_NEAR(s * CGAL::LCT::internal::tetrahedron_mean_ratio(p, M3::Identity()), 1., 1e-12);
+  const CGAL::LCT::internal::Simplex_points<3> flat = {{P3(0, 0, 0), P3(1, 0, 0), P3(0, 1, 0), P3(1, 1, 1e-9)}};
+  EXPECT_LT(std::abs(CGAL::LCT::internal::tetrahedron_mean_ratio(flat, M3::Identity())), 1e-5);
+  EXPECT_NEAR(CGAL::LCT::internal::metric_min_dihedral(p, M3::Identity()), std::acos(1. / 3.) * 180. / M_PI, 1e-9);
+}
+
+TEST(Volume3_, BoxBoundaryHasSixPatchesTwelveCurvesEightCorners)
+{
+  std::vector<P3> p;
+  std::vector<std::array<int, 3>> f;
+  CGAL::LCT::box_surface(P3(0, 0, 0), P3(1, 2, 3), 3, p, f);
+  const Volume_boundary_3 b = CGAL::LCT::internal::build_volume_boundary(p, f, 60.);
+  EXPECT_EQ(b.patches.size(), 6u);
+  EXPECT_EQ(b.curves.size(), 12u);
+  EXPECT_EQ(std::count(b.kind.begin(), b.kind.end(), char(CGAL::LCT::internal::TET_CORNER)), 8);
+  // outward orientation: the divergence theorem gives the volume
+  double vol = 0.;
+  for(const auto& t : f) vol += p[t[0]].dot(p[t[1]].cross(p[t[2]])) / 6.;
+  EXPECT_NEAR(vol, 6., 1e-12);
+}
+
+TEST(Volume3_, RelaxationNeverRaisesTheEnergyAndKeepsTheBoundary)
+{
+  for(unsigned seed : {1u, 2u}) {
+    SCOPED_TRACE(seed);
+    Tet_grid g = kuhn_grid(4, 0.25, seed);
+    Volume_boundary_3 b;
+    Tet_mesh_3 m = CGAL::LCT::internal::tet_mesh_from_tetrahedra(g.pts, g.tets, {}, 60., b);
+    const auto metric = CGAL::LCT::make_functor_metric_field<3>(Aniso_metric{0.3 * seed, 6., 30.});
+    CGAL::LCT::internal::Optimizer_options o;
+    o.do_freeze = false;
+    CGAL::LCT::internal::Tet_optimizer_3<decltype(metric)> opt(m, b, metric, o);
+    opt.update_tensors();
+    double e = opt.total_energy();
+    const double v0 = mesh_volume(m);
+    std::vector<P3> corners;
+    for(int v = 0; v < int(m.point.size()); ++v) if(m.kind[v] == CGAL::LCT::internal::TET_CORNER) corners.push_back(m.point[v]);
+    for(int s = 0; s < 8; ++s) {
+      opt.relaxation_sweep();
+      const double e2 = opt.total_energy();
+      EXPECT_LE(e2, e * (1 + 1e-12));
+      e = e2;
+      expect_valid(m, b);
+    }
+    EXPECT_NEAR(mesh_volume(m), v0, 1e-9); // the box stays the box
+    std::vector<P3> corners2;
+    for(int v = 0; v < int(m.point.size()); ++v) if(m.kind[v] == CGAL::LCT::internal::TET_CORNER) corners2.push_back(m.point[v]);
+    EXPECT_EQ(corners, corners2);
+    // boundary vertices did move (they slide on the faces and the edges)
+    std::size_t moved_boundary = 0;
+    for(int v = 0; v < int(m.point.size()); ++v)
+      if(m.kind[v] == CGAL::LCT::internal::TET_SURFACE || m.kind[v] == CGAL::LCT::internal::TET_CURVE)
+        moved_boundary += (m.point[v] - g.pts[v]).norm() > 1e-6;
+    EXPECT_GT(moved_boundary, 10u);
+    EXPECT_GT(opt.statistics().accepted_moves, 0u);
+  }
+}
+
+TEST(Volume3_, EnergyFlipsKeepAValidConformingMesh)
+{
+  for(unsigned seed : {4u, 5u}) {
+    SCOPED_TRACE(seed);
+    Tet_grid g = kuhn_grid(5, 0.2, seed);
+    Volume_boundary_3 b;
+    Tet_mesh_3 m = CGAL::LCT::internal::tet_mesh_from_tetrahedra(g.pts, g.tets, {}, 60., b);
+    const auto metric = CGAL::LCT::make_functor_metric_field<3>(Aniso_metric{0.7 * seed, 12., 30.});
+    CGAL::LCT::internal::Optimizer_options o;
+    CGAL::LCT::internal::Tet_optimizer_3<decltype(metric)> opt(m, b, metric, o);
+    opt.update_tensors();
+    const double e0 = opt.total_energy(), v0 = mesh_volume(m);
+    const std::size_t nf = opt.flip_pass();
+    const auto& ts = opt.tet_statistics();
+    std::printf("seed %u: %zu flips: %zu 2-3, %zu edge removals, %zu 2-2; energy %.4g -> %.4g\n", seed, nf, ts.flips_23,
+                ts.edge_removals, ts.flips_22, e0, opt.total_energy());
+    EXPECT_GT(ts.flips_23, 0u);
+    EXPECT_GT(ts.edge_removals, 0u);
+    EXPECT_GT(ts.flips_22, 0u);
+    EXPECT_EQ(nf, ts.flips_23 + ts.edge_removals + ts.flips_22);
+    EXPECT_LT(opt.total_energy(), e0);
+    EXPECT_NEAR(mesh_volume(m), v0, 1e-12);
+    expect_valid(m, b);
+  }
+}
+
+namespace {
+// edge (a, b) = (0, 1) along z with a ring of n points at radius 1 in the plane z = 0
+Tet_grid bipyramid(int n, double half_height)
+{
+  Tet_grid g;
+  g.pts = {P3(0, 0, -half_height), P3(0, 0, half_height)};
+  for(int i = 0; i < n; ++i) g.pts.push_back(P3(std::cos(2 * M_PI * i / n), std::sin(2 * M_PI * i / n), 0.));
+  for(int i = 0; i < n; ++i) {
+    Tet t = {{0, 1, 2 + i, 2 + (i + 1) % n}};
+    if(signed_volume<3>({{g.pts[t[0]], g.pts[t[1]], g.pts[t[2]], g.pts[t[3]]}}) < 0) std::swap(t[2], t[3]);
+    g.tets.push_back(t);
+  }
+  return g;
+}
+} // namespace
+
+TEST(Volume3_, EdgeRemovalDoes32And44FlipsAndTheInverse23)
+{
+  const CGAL::LCT::Uniform_metric_field<3> metric(M3::Identity());
+  CGAL::LCT::internal::Optimizer_options o;
+  o.quality_guard = 0.;
+  for(int n : {3, 4, 5}) {
+    SCOPED_TRACE(n);
+    // a tall bipyramid: the axis edge is long, removing it lowers the energy
+    Tet_grid g = bipyramid(n, 3.);
+    Volume_boundary_3 b;
+    Tet_mesh_3 m = CGAL::LCT::internal::tet_mesh_from_tetrahedra(g.pts, g.tets, {}, 80., b);
+    Uniform_optimizer opt(m, b, metric, o);
+    opt.update_tensors();
+    const double e0 = opt.total_energy(), v0 = mesh_volume(m);
+    ASSERT_TRUE(opt.try_edge_removal(0, 1, Uniform_optimizer::ENERGY));
+    EXPECT_EQ(m.number_of_tetrahedra(), std::size_t(2 * (n - 2)));
+    EXPECT_FALSE(m.edge_exists(0, 1));
+    EXPECT_LT(opt.total_energy(), e0);
+    EXPECT_NEAR(mesh_volume(m), v0, 1e-12);
+    expect_valid(m, b);
+    // the boundary faces are unchanged by an interior flip
+    EXPECT_EQ(m.boundary_face.size(), std::size_t(2 * n));
+  }
+  {
+    // two tetrahedra on a triangle with close apexes: the 2-3 flip adds the (short) axis edge
+    Tet_grid g = bipyramid(3, 0.15);
+    Tet_grid two;
+    two.pts = g.pts;
+    two.tets = {{{2, 3, 4, 1}}, {{2, 4, 3, 0}}};
+    for(auto& t : two.tets)
+      if(signed_volume<3>({{two.pts[t[0]], two.pts[t[1]], two.pts[t[2]], two.pts[t[3]]}}) < 0) std::swap(t[2], t[3]);
+    Volume_boundary_3 b;
+    Tet_mesh_3 m = CGAL::LCT::internal::tet_mesh_from_tetrahedra(two.pts, two.tets, {}, 80., b);
+    Uniform_optimizer opt(m, b, metric, o);
+    opt.update_tensors();
+    const double e0 = opt.total_energy();
+    bool done = false;
+    for(int k = 0; k < 4 && !done; ++k) done = opt.try_flip_23(0, k, Uniform_optimizer::ENERGY);
+    ASSERT_TRUE(done);
+    EXPECT_EQ(m.number_of_tetrahedra(), 3u);
+    EXPECT_TRUE(m.edge_exists(0, 1));
+    EXPECT_LT(opt.total_energy(), e0);
+    expect_valid(m, b);
+  }
+}
+
+TEST(Volume3_, Boundary22FlipSwapsTheDiagonalOfACoplanarQuad)
+{
+  // quad a c b d in the plane z = 0 with the long diagonal ab, apex e above
+  Tet_grid g;
+  g.pts = {P3(-2, 0, 0), P3(2, 0, 0), P3(0, -0.5, 0), P3(0, 0.5, 0), P3(0, 0, 1)};
+  g.tets = {{{0, 1, 2, 4}}, {{0, 1, 3, 4}}};
+  for(auto& t : g.tets)
+    if(signed_volume<3>({{g.pts[t[0]], g.pts[t[1]], g.pts[t[2]], g.pts[t[3]]}}) < 0) std::swap(t[2], t[3]);
+  Volume_boundary_3 b;
+  Tet_mesh_3 m = CGAL::LCT::internal::tet_mesh_from_tetrahedra(g.pts, g.tets, {}, 80., b);
+  const CGAL::LCT::Uniform_metric_field<3> metric(M3::Identity());
+  CGAL::LCT::internal::Optimizer_options o;
+  o.quality_guard = 0.;
+  Uniform_optimizer opt(m, b, metric, o);
+  opt.update_tensors();
+  const double e0 = opt.total_energy();
+  ASSERT_EQ(m.face_patch(0, 1, 2), m.face_patch(0, 1, 3));
+  ASSERT_TRUE(opt.try_edge_removal(0, 1, Uniform_optimizer::ENERGY));
+  EXPECT_EQ(opt.tet_statistics().flips_22, 1u);
+  EXPECT_FALSE(m.edge_exists(0, 1));
+  EXPECT_TRUE(m.edge_exists(2, 3));
+  EXPECT_GE(m.face_patch(0, 2, 3), 0);
+  EXPECT_GE(m.face_patch(1, 2, 3), 0);
+  EXPECT_LT(opt.total_energy(), e0);
+  expect_valid(m, b);
+  // a non-coplanar pair of boundary faces is never flipped: lift d out of the plane
+  Tet_grid h = g;
+  h.pts[3] = P3(0, 0.5, 0.4);
+  Volume_boundary_3 b2;
+  Tet_mesh_3 m2 = CGAL::LCT::internal::tet_mesh_from_tetrahedra(h.pts, h.tets, {}, 10., b2);
+  Uniform_optimizer opt2(m2, b2, metric, o);
+  opt2.update_tensors();
+  EXPECT_FALSE(opt2.try_edge_removal(0, 1, Uniform_optimizer::ENERGY));
+}
+
+TEST(Volume3_, SplitsAndCollapsesKeepTheMeshAndItsBoundaryBookkeeping)
+{
+  Tet_grid g = kuhn_grid(4, 0.2, 3);
+  Volume_boundary_3 b;
+  Tet_mesh_3 m = CGAL::LCT::internal::tet_mesh_from_tetrahedra(g.pts, g.tets, {}, 60., b);
+  const CGAL::LCT::Uniform_metric_field<3> metric(M3::Identity() * 100.); // edges of 0.1: split
+  CGAL::LCT::internal::Optimizer_options o;
+  Uniform_optimizer opt(m, b, metric, o);
+  opt.update_tensors();
+  const double v0 = mesh_volume(m);
+  const std::size_t nv0 = m.number_of_vertices();
+  const std::size_t ns = opt.split_pass();
+  EXPECT_GT(ns, 100u);
+  EXPECT_EQ(m.number_of_vertices(), nv0 + ns);
+  expect_valid(m, b);
+  EXPECT_NEAR(mesh_volume(m), v0, 1e-12);
+  // a coarser metric: collapses, on the boundary too
+  const CGAL::LCT::Uniform_metric_field<3> coarse(M3::Identity() * 4.);
+  Uniform_optimizer opt2(m, b, coarse, o);
+  opt2.update_tensors();
+  const std::size_t n1 = m.number_of_vertices();
+  const std::size_t nc = opt2.collapse_pass();
+  EXPECT_GT(nc, 50u);
+  EXPECT_EQ(m.number_of_vertices(), n1 - nc);
+  expect_valid(m, b);
+  EXPECT_NEAR(mesh_volume(m), v0, 1e-9); // boundary collapses stay in the planes of the box
+  std::size_t corners = 0;
+  for(int v = 0; v < int(m.point.size()); ++v) corners += m.vertex_alive[v] && m.kind[v] == CGAL::LCT::internal::TET_CORNER;
+  EXPECT_EQ(corners, 8u);
+}
+
+TEST(Volume3_, BoxMeshingFromTetGenFollowsAnAnisotropicMetric)
+{
+  std::vector<P3> p;
+  std::vector<std::array<int, 3>> f;
+  CGAL::LCT::box_surface(P3(0, 0, 0), P3(1, 1, 1), 2, p, f);
+  const CGAL::LCT::Uniform_metric_field<3> metric(P3(144., 36., 36.).asDiagonal().toDenseMatrix());
+  CGAL::LCT::Tetrahedral_mesh_3 out;
+  CGAL::LCT::Volume_statistics st;
+  const auto rc = CGAL::LCT::mesh_volume_from_surface(p, f, metric, out, CGAL::LCT::parameters::default_values(), &st);
+  EXPECT_NE(rc, CGAL::MESH_OPTIMIZATION_UNKNOWN_ERROR);
+  const auto q = CGAL::LCT::compute_quality_report_3(out.points, out.tetrahedra, metric);
+  std::printf("box 12x6x6: %zu vertices, %zu tets, dihedral min/avg %.2f/%.2f, rho max/avg %.3f/%.3f, slivers %zu (before %zu)\n",
+              q.vertices, q.tetrahedra, q.theta.min, q.theta.avg, q.rho.max, q.rho.avg, q.slivers, st.tetrahedra.slivers_before);
+  EXPECT_EQ(q.inverted, 0u);
+  EXPECT_EQ(q.slivers, 0u);
+  EXPECT_GT(q.theta.min, 15.);
+  EXPECT_GT(q.theta.avg, 48.);
+  EXPECT_LT(q.rho.avg, 0.8);
+  EXPECT_NEAR(q.edge_length.avg, 1., 0.1);
+  // about (12 * 6 * 6) / (volume of a unit regular tet * 5.5) vertices, plus the boundary layer
+  EXPECT_GT(q.vertices, 400u);
+  EXPECT_LT(q.vertices, 1100u);
+  double vol = 0.;
+  for(const auto& t : out.tetrahedra) vol += signed_volume<3>({{out.points[t[0]], out.points[t[1]], out.points[t[2]], out.points[t[3]]}});
+  EXPECT_NEAR(vol, 1., 1e-9);
+  // boundary faces on the box, every vertex inside it
+  for(const auto& x : out.points)
+    for(int k = 0; k < 3; ++k) { EXPECT_GE(x[k], -1e-12); EXPECT_LE(x[k], 1 + 1e-12); }
+  for(const auto& bf : out.boundary_faces) {
+    int on = 0;
+    for(int k = 0; k < 3; ++k) {
+      bool all0 = true, all1 = true;
+      for(int i = 0; i < 3; ++i) { all0 = all0 && std::abs(out.points[bf[i]][k]) < 1e-12; all1 = all1 && std::abs(out.points[bf[i]][k] - 1) < 1e-12; }
+      on += all0 || all1;
+    }
+    EXPECT_EQ(on, 1) << "a boundary face off the box faces";
+  }
+  // the vertex count is kept under pure relaxation
+  CGAL::LCT::Tetrahedral_mesh_3 again = out;
+  const std::size_t nv = again.points.size();
+  CGAL::LCT::optimize_tetrahedral_mesh(again, metric, CGAL::LCT::parameters::relaxation_only(true).number_of_iterations(3));
+  EXPECT_EQ(again.points.size(), nv);
+}
+
+TEST(Volume3_, BadInputGivesClearErrors)
+{
+  const CGAL::LCT::Uniform_metric_field<3> metric;
+  auto expect_error = [&](CGAL::LCT::Tetrahedral_mesh_3 m, const std::string& word) {
+    try {
+      CGAL::LCT::optimize_tetrahedral_mesh(m, metric);
+      ADD_FAILURE() << "no error, expected '" << word << "'";
+    } catch(const Invalid_input_error& e) {
+      EXPECT_NE(std::string(e.what()).find(word), std::string::npos) << e.what();
+    }
+  };
+  Tet_grid g = kuhn_grid(2, 0., 1);
+  CGAL::LCT::Tetrahedral_mesh_3 m;
+  m.points = g.pts;
+  m.tetrahedra = g.tets;
+  auto bad = m;
+  std::swap(bad.tetrahedra[0][0], bad.tetrahedra[0][1]);
+  expect_error(bad, "inverted");
+  bad = m;
+  bad.tetrahedra[3][2] = 1000;
+  expect_error(bad, "out of range");
+  bad = m;
+  bad.tetrahedra.clear();
+  expect_error(bad, "empty");
+  bad = m;
+  bad.points[5][1] = std::nan("");
+  expect_error(bad, "non-finite");
+  bad = m;
+  bad.tetrahedra.push_back(bad.tetrahedra[0]); // a face in three tetrahedra
+  expect_error(bad, "non-manifold");
+  bad = m;
+  bad.points[bad.tetrahedra[0][3]] = bad.points[bad.tetrahedra[0][0]]; // zero volume
+  EXPECT_THROW(CGAL::LCT::optimize_tetrahedral_mesh(bad, metric), Invalid_input_error);
+  {
+    auto nan_metric = CGAL::LCT::make_functor_metric_field<3>([](const P3& p) {
+      M3 M = M3::Identity();
+      if(p[0] > 0.7) M(0, 0) = std::nan("");
+      return M;
+    });
+    auto mm = m;
+    EXPECT_THROW(CGAL::LCT::optimize_tetrahedral_mesh(mm, nan_metric), Invalid_input_error);
+    auto indefinite = CGAL::LCT::make_functor_metric_field<3>([](const P3&) { return M3(P3(1, -1, 1).asDiagonal()); });
+    mm = m;
+    EXPECT_THROW(CGAL::LCT::optimize_tetrahedral_mesh(mm, indefinite), Invalid_input_error);
+  }
+  // surfaces: open, self-intersecting
+  std::vector<P3> p;
+  std::vector<std::array<int, 3>> f;
+  CGAL::LCT::box_surface(P3(0, 0, 0), P3(1, 1, 1), 1, p, f);
+  CGAL::LCT::Tetrahedral_mesh_3 out;
+  auto open = f;
+  open.pop_back();
+  try {
+    CGAL::LCT::mesh_volume_from_surface(p, open, metric, out);
+    ADD_FAILURE() << "open surface accepted";
+  } catch(const Invalid_input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("open"), std::string::npos) << e.what();
+  }
+  // two interpenetrating boxes in one soup
+  std::vector<P3> p2;
+  std::vector<std::array<int, 3>> f2;
+  CGAL::LCT::box_surface(P3(0.5, 0.5, 0.5), P3(1.5, 1.5, 1.5), 1, p2, f2);
+  const int off = int(p.size());
+  for(const auto& x : p2) p.push_back(x);
+  for(auto t : f2) f.push_back({{t[0] + off, t[1] + off, t[2] + off}});
+  try {
+    CGAL::LCT::mesh_volume_from_surface(p, f, metric, out);
+    ADD_FAILURE() << "self-intersecting surface accepted";
+  } catch(const Invalid_input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("self-intersect"), std::string::npos) << e.what();
+  }
+}
+
+namespace {
+int run_volume_tool(const std::string& args)
+{
+  const std::string cmd = std::string(LCT_BIN_DIR) + "/lct_mesh_3 --quiet " + args + " > /dev/null 2>&1";
+  const int st = std::system(cmd.c_str());
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+std::string slurp(const std::string& f)
+{
+  std::ifstream in(f);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+} // namespace
+
+TEST(Volume3_, ToolMeshesABoxAndRejectsBadInput)
+{
+  const std::string out = ::testing::TempDir() + "lct_mesh_3_tool";
+  ASSERT_EQ(run_volume_tool("--metric fig14 --metric-scale 0.2 -o " + out + ".mesh --report " + out + ".json --metric-out " +
+                            out + ".sol"), 0);
+  const CGAL::LCT::IO::Medit_mesh mm = CGAL::LCT::IO::read_medit_mesh(out + ".mesh");
+  EXPECT_GT(mm.tetrahedra.size(), 100u);
+  EXPECT_GT(mm.triangles.size(), 20u);
+  const std::string json = slurp(out + ".json");
+  EXPECT_NE(json.find("\"slivers\": 0"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"inverted\": 0"), std::string::npos) << json;
+  EXPECT_EQ(CGAL::LCT::IO::read_medit_sol(out + ".sol").n_vertices, mm.vertices.size());
+  // relaxing the result again keeps its vertex count
+  ASSERT_EQ(run_volume_tool("--initial " + out + ".mesh --metric fig14 --metric-scale 0.2 --no-refine --iterations 2 -o " +
+                            out + "_relaxed.mesh"), 0);
+  EXPECT_EQ(CGAL::LCT::IO::read_medit_mesh(out + "_relaxed.mesh").vertices.size(), mm.vertices.size());
+  EXPECT_EQ(run_volume_tool("--metric nosuch"), 2);
+  EXPECT_EQ(run_volume_tool("--box 0,1,0,1,0"), 2);
+  EXPECT_EQ(run_volume_tool("--box 0,1,1,0,0,1"), 2);
+  EXPECT_EQ(run_volume_tool("--surface /nonexistent.off"), 2);
+  EXPECT_EQ(run_volume_tool("--initial /nonexistent.mesh"), 2);
+  {
+    std::ofstream bad(out + "_bad.mesh");
+    bad << "MeshVersionFormatted 2\nDimension 3\nVertices\n2\n0 0 0 0\n1 0 0 0\nTetrahedra\n1\n1 2 3 4 0\nEnd\n";
+  }
+  EXPECT_EQ(run_volume_tool("--initial " + out + "_bad.mesh"), 2);
+  EXPECT_EQ(run_volume_tool("--frobnicate"), 2);
+}
