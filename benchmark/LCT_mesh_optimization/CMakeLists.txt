@@ -8,3 +8,7 @@ target_compile_definitions(bench_lct_2 PRIVATE LCT_SHARED_DATA_DIR="${LCT_SHARED
 add_executable(bench_surface bench_surface.cpp)
 target_link_libraries(bench_surface PRIVATE CGAL::LCT)
 target_compile_definitions(bench_surface PRIVATE LCT_SHARED_DATA_DIR="${LCT_SHARED_DATA_DIR}")
+# volumes: ours (lct_mesh_3's pipeline) on Figs. 14-16 vs TetGen's quality mesher at the same vertex count
+add_executable(bench_volume bench_volume.cpp)
+target_link_libraries(bench_volume PRIVATE CGAL::LCT LCT::TetGen)
+target_compile_definitions(bench_volume PRIVATE LCT_SHARED_DATA_DIR="${LCT_SHARED_DATA_DIR}")

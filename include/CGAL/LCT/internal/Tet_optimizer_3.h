@@ -38,6 +38,7 @@ struct Tet_options
   double boundary_tolerance = 1e-3; // relative to the bounding-box diagonal: boundary changes
   int max_ring = 7;                 // largest edge-removal ring (at most 7)
   int sliver_rounds = 6;
+  double flip_move_bound = 0.01;    // metric move after which a vertex's star is re-flipped
   double worst_element_bound = 25.; // degrees; 0 disables the worst-element pass
   unsigned seed = 1;
 };
@@ -189,7 +190,7 @@ public:
       const double d = relax_vertex(v);
       m_last[v] = d;
       m_moves.push_back(d);
-      if(d >= m_opt.freeze_bound) m_moved.push_back(v);
+      if(d >= m_to.flip_move_bound) m_moved.push_back(v);
       if(m_opt.do_freeze && d >= m_opt.freeze_bound) wake.push_back(v);
     }
     if(m_opt.do_freeze)

@@ -25,9 +25,11 @@ namespace CGAL {
 namespace LCT {
 namespace internal {
 
-/// Tetrahedralises the closed surface (points, faces). The first points.size() output points are
-/// the input points; TetGen may add interior Steiner points after them. Output tetrahedra are
-/// positively oriented.
+/// Tetrahedralises the closed surface (points, faces) with switches pYQ (boundary kept as is), or,
+/// when `extra_switches` is given, pQ + extra_switches (TetGen's own quality meshing, boundary
+/// Steiner points allowed: the benchmark peer). The first points.size() output points are the
+/// input points; TetGen may add Steiner points after them. Output tetrahedra are positively
+/// oriented.
 /// \throws Invalid_input_error when TetGen fails (for example on a self-intersecting surface)
 inline void tetgen_tetrahedralize_surface(const std::vector<Vec<3>>& points, const std::vector<std::array<int, 3>>& faces,
                                           std::vector<Vec<3>>& out_points, std::vector<std::array<int, 4>>& out_tets,
@@ -53,7 +55,7 @@ inline void tetgen_tetrahedralize_surface(const std::vector<Vec<3>>& points, con
     for(int k = 0; k < 3; ++k) fa.polygonlist[0].vertexlist[k] = faces[f][k];
     in.facetmarkerlist[f] = 1;
   }
-  std::string sw = "pYQ" + extra_switches;
+  std::string sw = (extra_switches.empty() ? std::string("pYQ") : std::string("pQ")) + extra_switches;
   std::vector<char> buf(sw.begin(), sw.end());
   buf.push_back('\0');
   try {
