@@ -362,8 +362,10 @@ public:
   {
     const int sub = subdomain[old_tets.front()];
     for(int t : old_tets) remove_tet(t);
-    for(const Tet& t : new_tets) add_tet(t, sub);
+    last_added.clear();
+    for(const Tet& t : new_tets) last_added.push_back(add_tet(t, sub));
   }
+  std::vector<int> last_added; ///< the tetrahedra created by the last replace()
 
   /// compacts into arrays (0-based); boundary faces oriented outwards, with their patch
   void export_arrays(std::vector<Point>& pts, std::vector<Tet>& tets, std::vector<int>* tet_sub = nullptr,

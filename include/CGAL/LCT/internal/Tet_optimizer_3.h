@@ -446,18 +446,14 @@ public:
       }
       if(!done) continue;
       ++n;
-      // the new tetrahedra are in the incidence lists of the flipped vertices; their edges have
-      // a new neighbourhood
+      // every edge and face whose neighbourhood changed is an edge or face of a new tetrahedron
       if(m_in_stack.size() < m.tet.size()) m_in_stack.resize(m.tet.size(), 0);
-      for(int v : T)
-        for(int x : m.inc[v]) {
-          if(m_in_stack[x]) continue;
-          const Tet& X = m.tet[x];
-          for(int e = 0; e < 6; ++e) m_tried_edges.erase(tet_edge_key(X[E[e][0]], X[E[e][1]]));
-          for(int k = 0; k < 4; ++k) m_tried_faces.erase(Tet_face_key(X[(k + 1) % 4], X[(k + 2) % 4], X[(k + 3) % 4]));
-          m_in_stack[x] = 1;
-          stack.push_back(x);
-        }
+      for(int x : m.last_added) {
+        const Tet& X = m.tet[x];
+        for(int e = 0; e < 6; ++e) m_tried_edges.erase(tet_edge_key(X[E[e][0]], X[E[e][1]]));
+        for(int k = 0; k < 4; ++k) m_tried_faces.erase(Tet_face_key(X[(k + 1) % 4], X[(k + 2) % 4], X[(k + 3) % 4]));
+        if(!m_in_stack[x]) { m_in_stack[x] = 1; stack.push_back(x); }
+      }
     }
     for(int t : stack) if(t < int(m_in_stack.size())) m_in_stack[t] = 0;
     m_stats.flips += n;
