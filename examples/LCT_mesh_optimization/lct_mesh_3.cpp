@@ -35,7 +35,7 @@ static void usage(std::ostream& os)
         "  --metric NAME             fig14 (default), fig15, fig16, fig1r (Fu et al. 2014, Section 4.3)\n"
         "  --metric-scale S          metric times S (more vertices: S^1.5 times)\n"
         "  --vertices N              aim at N vertices (the metric is scaled)\n"
-        "  --target-edge-length L    target metric edge length (default 1)\n"
+        "  --target-edge-length L    target metric edge length (default 1.07: the paper's density)\n"
         "  --edge-length-ratio B     split above B*L, collapse below L/B (default 1.5)\n"
         "  --no-refine               pure relaxation (no split/collapse), vertex count kept\n"
         "  --feature-angle DEG       boundary edges sharper than DEG are feature curves (default 60)\n"
@@ -89,7 +89,7 @@ static double parse_number(const std::string& s, const char* what)
 int main(int argc, char** argv)
 {
   std::string box, surface_file, initial_file, metric_name = "fig14", out_file, report_file, sol_file;
-  double metric_scale = 1., target_edge_length = 1., edge_length_ratio = 1.5, feature_angle = 60., sliver_bound = 15.;
+  double metric_scale = 1., target_edge_length = 1.07, edge_length_ratio = 1.5, feature_angle = 60., sliver_bound = 15.;
   double time_limit = 0., tolerance = 1e-3;
   long vertices = 0, iterations = 0, box_div = 2;
   bool refine = true, quiet = false;

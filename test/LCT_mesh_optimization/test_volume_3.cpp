@@ -340,7 +340,7 @@ TEST(Volume3_, BoxMeshingFromTetGenFollowsAnAnisotropicMetric)
   const CGAL::LCT::Uniform_metric_field<3> metric(P3(144., 36., 36.).asDiagonal().toDenseMatrix());
   CGAL::LCT::Tetrahedral_mesh_3 out;
   CGAL::LCT::Volume_statistics st;
-  const auto rc = CGAL::LCT::mesh_volume_from_surface(p, f, metric, out, CGAL::LCT::parameters::default_values(), &st);
+  const auto rc = CGAL::LCT::mesh_volume_from_surface(p, f, metric, out, CGAL::LCT::parameters::target_edge_length(1.), &st);
   EXPECT_NE(rc, CGAL::MESH_OPTIMIZATION_UNKNOWN_ERROR);
   const auto q = CGAL::LCT::compute_quality_report_3(out.points, out.tetrahedra, metric);
   std::printf("box 12x6x6: %zu vertices, %zu tets, dihedral min/avg %.2f/%.2f, rho max/avg %.3f/%.3f, slivers %zu (before %zu)\n",

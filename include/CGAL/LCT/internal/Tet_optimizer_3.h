@@ -38,6 +38,8 @@ struct Tet_options
   double boundary_tolerance = 1e-3; // relative to the bounding-box diagonal: boundary changes
   int max_ring = 7;                 // largest edge-removal ring (at most 7)
   int sliver_rounds = 6;
+  double rho_bound = 1.5;             // radius-edge pass on the tetrahedra above it; 0 disables it
+  double rho_pass_min_dihedral = 20.; // ... which may not create a tetrahedron below this angle
   double flip_move_bound = 0.01;    // metric move after which a vertex's star is re-flipped
   double worst_element_bound = 25.; // degrees; 0 disables the worst-element pass
   unsigned seed = 1;
@@ -216,7 +218,28 @@ public:
   // ------------------------------------------------------------------ flips
   /// criterion for replacing tetrahedra: by energy (the paper, plus the quality guard), or, in
   /// the sliver pass, by the smallest metric dihedral angle
-  enum Criterion { ENERGY, DIHEDRAL };
+  /// ENERGY: the LCT energy with the mean-ratio guard; DIHEDRAL: raise the smallest metric
+  /// dihedral angle; RADIUS_EDGE: lower the largest metric radius-edge ratio without creating a
+  /// tetrahedron below `rho_pass_min_dihedral`
+  enum Criterion { ENERGY, DIHEDRAL, RADIUS_EDGE };
+
+  /// the quality maximised by the DIHEDRAL and RADIUS_EDGE criteria (higher is better)
+  double shape_quality(const Simplex_points<3>& P0, const Tensor& H, Criterion c) const
+  {
+    if(c != RADIUS_EDGE) return metric_min_dihedral(P0, H);
+    const Mat<3> Lt = Eigen::LLT<Mat<3>>(H).matrixU();
+    Simplex_points<3> P;
+    for(int i = 0; i < 4; ++i) P[i] = Lt * P0[i];
+    std::array<double, 6> d;
+    double rho;
+    tetrahedron_angles(P, d, rho);
+    const double dmin = *std::min_element(d.begin(), d.end());
+    return dmin < m_to.rho_pass_min_dihedral ? -1e3 + dmin : -rho;
+  }
+  double tet_rho(const Tet& t) const
+  {
+    return -shape_quality(m_mesh.points(t), m_mesh.simplex_tensor(t), RADIUS_EDGE);
+  }
 
   double tet_min_dihedral(const Tet& t) const
   {
@@ -239,8 +262,8 @@ public:
       return qn >= std::min(qo, m_opt.quality_guard);
     }
     double qo = 180., qn = 180.;
-    for(const Tet& t : ot) qo = std::min(qo, tet_min_dihedral(t));
-    for(const Tet& t : nt) qn = std::min(qn, tet_min_dihedral(t));
+    for(const Tet& t : ot) qo = std::min(qo, criterion_quality(t, c));
+    for(const Tet& t : nt) qn = std::min(qn, criterion_quality(t, c));
     score = -qn;
     return qn > qo + 1e-9;
   }
@@ -285,7 +308,7 @@ public:
   /// quality of a tetrahedron for the flip criteria: mean ratio (ENERGY guard) or smallest dihedral
   double criterion_quality(const Tet& t, Criterion c) const
   {
-    return c == ENERGY ? m_mesh.mean_ratio(t) : tet_min_dihedral(t);
+    return c == ENERGY ? m_mesh.mean_ratio(t) : shape_quality(m_mesh.points(t), m_mesh.simplex_tensor(t), c);
   }
 
   /// Edge removal of (a, b) (Shewchuk 2002): the ring polygon is retriangulated, each triangle
@@ -314,7 +337,7 @@ public:
       const Tet& T = m.tet[t];
       old_volume += m.volume(T);
       if(c == ENERGY) e_old += m.energy(T);
-      if(c == DIHEDRAL) q_old = std::min(q_old, criterion_quality(T, c));
+      if(c != ENERGY) q_old = std::min(q_old, criterion_quality(T, c));
     }
     double q_min = c == ENERGY ? -1. : q_old; // ENERGY: set below, once the energy test passed
     const double INF = std::numeric_limits<double>::infinity();
@@ -352,7 +375,7 @@ public:
             const Tet t1 = {{m_ring[i], m_ring[j], m_ring[k], b}}, t2 = {{m_ring[i], m_ring[k], m_ring[j], a}};
             if(!(m.volume(t1) > m_floor) || !(m.volume(t2) > m_floor)) continue;
             double q1 = 1., q2 = 1.;
-            if(c == DIHEDRAL || guard) {
+            if(c != ENERGY || guard) {
               q1 = criterion_quality(t1, c);
               q2 = criterion_quality(t2, c);
               if(c == ENERGY ? std::min(q1, q2) < q_min : std::min(q1, q2) <= q_min + 1e-9) continue;
@@ -391,7 +414,7 @@ public:
         collect();
       }
     }
-    if(c == DIHEDRAL && !(-best > q_old + 1e-9)) return false;
+    if(c != ENERGY && !(-best > q_old + 1e-9)) return false;
     if(!volumes_ok(m_new, old_volume)) return false;
     if(!closed) {
       const int p = m.face_patch(a, b, m_ring[0]);
@@ -558,7 +581,7 @@ public:
       }
       H /= 4.;
       if(!(signed_volume<3>(P) > m_floor)) return false;
-      q_new = std::min(q_new, c == ENERGY ? tetrahedron_mean_ratio(P, H) : metric_min_dihedral(P, H));
+      q_new = std::min(q_new, c == ENERGY ? tetrahedron_mean_ratio(P, H) : shape_quality(P, H, c));
       // a new boundary face must stay within the tolerance of its patch
       if(m.kind[v] != TET_INTERIOR)
         for(int k = 0; k < 4; ++k) {
@@ -582,7 +605,7 @@ public:
     double q_old = c == ENERGY ? 1. : 180., q_new = q_old;
     for(int v : {a, b})
       for(int t : m.inc[v])
-        q_old = std::min(q_old, c == ENERGY ? m.mean_ratio(m.tet[t]) : tet_min_dihedral(m.tet[t]));
+        q_old = std::min(q_old, criterion_quality(m.tet[t], c));
     if(!collapsed_star_ok(a, b, target, Mt, c, q_new, c == ENERGY)) return false;
     if(target != m.point[b] && !collapsed_star_ok(b, a, target, Mt, c, q_new, c == ENERGY)) return false;
     if(c == ENERGY) {
@@ -637,7 +660,7 @@ public:
     return r;
   }
 
-  double star_min_dihedral(int v, const Point& p, const Tensor& Mp) const
+  double star_min_dihedral(int v, const Point& p, const Tensor& Mp, Criterion c = DIHEDRAL) const
   {
     double q = 180.;
     for(int t : m_mesh.inc[v]) {
@@ -647,19 +670,19 @@ public:
       for(int i = 0; i < 4; ++i) {
         if(T[i] == v) { P[i] = p; H += Mp; } else H += m_mesh.tensor[T[i]];
       }
-      if(!(signed_volume<3>(P) > m_floor)) return -1.;
-      q = std::min(q, metric_min_dihedral(P, H / 4.));
+      if(!(signed_volume<3>(P) > m_floor)) return -std::numeric_limits<double>::infinity();
+      q = std::min(q, shape_quality(P, H / 4., c));
     }
     return q;
   }
 
   /// random perturbations of v (in its constraint space, projected back), kept when the smallest
   /// dihedral angle of its star increases (Tournois et al. 2009, in metric space)
-  bool perturb(int v)
+  bool perturb(int v, Criterion c = DIHEDRAL)
   {
     Tet_mesh_3& m = m_mesh;
     if(m.kind[v] == TET_CORNER) return false;
-    const double q0 = star_min_dihedral(v, m.point[v], m.tensor[v]);
+    const double q0 = star_min_dihedral(v, m.point[v], m.tensor[v], c);
     double lmin = std::numeric_limits<double>::max();
     m.neighbors(v, m_nbrs);
     for(int x : m_nbrs) lmin = std::min(lmin, (m.point[x] - m.point[v]).norm());
@@ -673,7 +696,7 @@ public:
       Point p = m.point[v] + d;
       if(m.kind[v] == TET_SURFACE || m.kind[v] == TET_CURVE) p = m_b.project(m.kind[v], m.ref[v], p);
       const Tensor Mp = metric_at(p);
-      const double qn = star_min_dihedral(v, p, Mp);
+      const double qn = star_min_dihedral(v, p, Mp, c);
       if(qn > q + 1e-9) { m.point[v] = p; m.tensor[v] = Mp; q = qn; improved = true; }
     }
     return improved;
@@ -751,6 +774,45 @@ public:
     }
   }
 
+  /// flips and collapses that lower the largest radius-edge ratio around the tetrahedra above
+  /// `rho_bound` (a departure from the paper, after its sliver pass)
+  void radius_edge_pass()
+  {
+    Tet_mesh_3& m = m_mesh;
+    static const int E[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+    for(int round = 0; round < 4; ++round) {
+      std::vector<std::pair<double, int>> bad;
+      for(int t = 0; t < int(m.tet.size()); ++t)
+        if(m.alive[t]) {
+          const double r = tet_rho(m.tet[t]);
+          if(r > m_to.rho_bound) bad.push_back({-r, t});
+        }
+      if(bad.empty()) break;
+      std::sort(bad.begin(), bad.end());
+      std::size_t changed = 0;
+      for(const auto& b : bad) {
+        const int t = b.second;
+        if(time_is_up()) return;
+        if(!m.alive[t] || tet_rho(m.tet[t]) <= m_to.rho_bound) continue;
+        const Tet T = m.tet[t];
+        if(flip_pass(RADIUS_EDGE, {t}) > 0) { ++changed; continue; }
+        bool done = false;
+        // shortest edges first
+        std::array<std::pair<double, int>, 6> order;
+        for(int e = 0; e < 6; ++e) order[e] = {metric_edge_length(T[E[e][0]], T[E[e][1]]), e};
+        std::sort(order.begin(), order.end());
+        for(int i = 0; i < 6 && !done && m_opt.refine; ++i)
+          done = collapse_edge(T[E[order[i].second][0]], T[E[order[i].second][1]], RADIUS_EDGE);
+        if(done) { ++changed; continue; }
+        // perturbation of its vertices (lowering the star's largest ratio)
+        for(int v : T)
+          if(m.vertex_alive[v] && perturb(v, RADIUS_EDGE)) { done = true; flip_pass(RADIUS_EDGE, std::vector<int>(m.inc[v])); }
+        if(done) ++changed;
+      }
+      if(changed == 0) break;
+    }
+  }
+
   // ------------------------------------------------------------------ outer loop
   bool time_is_up() const { return m_opt.time_limit > 0 && m_timer.time() >= m_opt.time_limit; }
 
@@ -819,6 +881,7 @@ public:
       // then the same operations on the worst remaining tetrahedra (a departure from the paper,
       // as the 2D worst-element pass)
       if(m_to.worst_element_bound > m_to.sliver_bound) sliver_pass(m_to.worst_element_bound, false, 2);
+      if(m_to.rho_bound > 0) radius_edge_pass();
     }
     m_tstats.slivers_after = slivers(m_to.sliver_bound).size();
     m_stats.seconds = m_timer.time();
