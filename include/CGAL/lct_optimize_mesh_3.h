@@ -11,8 +11,12 @@
 #include <CGAL/LCT/internal/Tet_domain_3.h>
 #include <CGAL/LCT/internal/Tet_optimizer_3.h>
 #include <CGAL/Mesh_optimization_return_code.h>
+#include <CGAL/Mesh_3/tet_soup_to_c3t3.h>
 
 #include <array>
+#include <map>
+#include <set>
+#include <stdexcept>
 #include <vector>
 
 namespace CGAL {
@@ -165,6 +169,231 @@ Mesh_optimization_return_code optimize_tetrahedral_mesh(Tetrahedral_mesh_3& mesh
 }
 
 } // namespace LCT
+
+/*!
+  \ingroup PkgLCTRef
+  LCT optimisation of the tetrahedra of a `Mesh_complex_3_in_triangulation_3` (for example the
+  result of `make_mesh_3()`), in the style of `odt_optimize_mesh_3()`: the cells in the complex are
+  optimised as by `LCT::optimize_tetrahedral_mesh()` (same named parameters) and written back.
+  The boundary is a copy of the complex's boundary facets: surface vertices slide on it
+  (projected through AABB trees, one per surface patch), vertices of the complex's 1D features and
+  of sharp boundary edges slide along them, corners stay.
+
+  The bookkeeping of the complex is rebuilt: subdomain indices of the cells, surface patch indices
+  of the boundary facets (new facets inherit the index of the facet they come from), curve
+  indices of the feature edges, corner indices, and the dimension and index of every vertex. As
+  after CGAL's `tetrahedral_isotropic_remeshing()`, the triangulation is no longer regular (nor
+  Delaunay) afterwards, and it holds the cells of the complex only (the cells outside the domain
+  are dropped; the infinite cells close the domain's boundary). Complexes with internal interfaces
+  (facets in the complex between two cells in the complex) are not supported yet.
+
+  \throws Invalid_input_error on an empty complex, internal interfaces, a non-SPD metric, or any
+  error of `LCT::optimize_tetrahedral_mesh()`
+*/
+template <typename C3T3, typename MeshDomain, typename MetricField, typename CGAL_NP_TEMPLATE_PARAMETERS>
+Mesh_optimization_return_code lct_optimize_mesh_3(C3T3& c3t3, const MeshDomain& /* domain */, const MetricField& metric,
+                                                  const CGAL_NP_CLASS& np = parameters::default_values(),
+                                                  LCT::Volume_statistics* stats = nullptr)
+{
+  typedef typename C3T3::Triangulation Tr;
+  typedef typename Tr::Vertex_handle Vertex_handle;
+  typedef typename C3T3::Surface_patch_index Surface_patch_index;
+  typedef typename C3T3::Subdomain_index Subdomain_index;
+  typedef typename C3T3::Curve_index Curve_index;
+  typedef typename C3T3::Corner_index Corner_index;
+  typedef typename C3T3::Index Index;
+  typedef typename Tr::Geom_traits::Point_3 Bare_point;
+  Tr& tr = c3t3.triangulation();
+  if(c3t3.number_of_cells_in_complex() == 0) throw LCT::Invalid_input_error("lct_optimize_mesh_3: the complex has no cell");
+
+  LCT::internal::Optimizer_options o;
+  LCT::internal::Tet_options to;
+  std::size_t target = 0;
+  double feature_angle = 60.;
+  LCT::internal::volume_options_from_np(np, o, to, target, feature_angle);
+
+  // arrays of the complex
+  std::map<Vertex_handle, int> id;
+  std::vector<Eigen::Vector3d> pts;
+  auto vid = [&](Vertex_handle v) {
+    const auto it = id.find(v);
+    if(it != id.end()) return it->second;
+    const auto& p = tr.point(v);
+    pts.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    id[v] = int(pts.size()) - 1;
+    return int(pts.size()) - 1;
+  };
+  std::vector<std::array<int, 4>> tets;
+  std::vector<int> subdomain;
+  std::map<int, Subdomain_index> subdomain_of;
+  for(auto c = c3t3.cells_in_complex_begin(); c != c3t3.cells_in_complex_end(); ++c) {
+    std::array<int, 4> t;
+    for(int k = 0; k < 4; ++k) t[k] = vid(c->vertex(k));
+    if(LCT::internal::signed_volume<3>({{pts[t[0]], pts[t[1]], pts[t[2]], pts[t[3]]}}) < 0) std::swap(t[2], t[3]);
+    tets.push_back(t);
+    const Subdomain_index si = c3t3.subdomain_index(c);
+    int key = 0;
+    for(const auto& kv : subdomain_of) if(kv.second == si) { key = kv.first; break; }
+    if(key == 0) { key = int(subdomain_of.size()) + 1; subdomain_of[key] = si; }
+    subdomain.push_back(key);
+  }
+  // boundary facets and their patches
+  std::vector<int> compact(pts.size(), -1), bmap;
+  std::vector<Eigen::Vector3d> bp;
+  std::vector<std::array<int, 3>> bf;
+  std::vector<Surface_patch_index> bf_patch;
+  for(auto f = c3t3.facets_in_complex_begin(); f != c3t3.facets_in_complex_end(); ++f) {
+    const auto c = f->first;
+    const int i = f->second;
+    const auto n = c->neighbor(i);
+    const bool in0 = c3t3.is_in_complex(c), in1 = c3t3.is_in_complex(n);
+    if(in0 && in1) throw LCT::Invalid_input_error("lct_optimize_mesh_3: complexes with internal interfaces are not supported yet");
+    if(!in0 && !in1) continue; // a facet of the complex not bounding any cell of it
+    std::array<int, 3> g;
+    for(int k = 0; k < 3; ++k) {
+      const int v = vid(c->vertex((i + 1 + k) % 4));
+      if(compact[v] < 0) { compact[v] = int(bp.size()); bp.push_back(pts[v]); bmap.push_back(v); }
+      g[k] = compact[v];
+    }
+    bf.push_back(g);
+    bf_patch.push_back(c3t3.surface_patch_index(*f));
+  }
+  // every face of one tetrahedron must be a facet of the complex (no hole in the boundary)
+  {
+    const auto faces = LCT::internal::boundary_faces_of(pts, tets);
+    if(faces.size() != bf.size())
+      throw LCT::Invalid_input_error("lct_optimize_mesh_3: " + std::to_string(faces.size()) + " boundary faces of the cells in complex, but " +
+                                std::to_string(bf.size()) + " boundary facets in the complex");
+  }
+  // orient the boundary facets outwards (as the soup of the cells' boundary faces)
+  {
+    std::unordered_map<LCT::internal::Tet_face_key, int, LCT::internal::Tet_face_hash> of;
+    for(std::size_t t = 0; t < tets.size(); ++t)
+      for(int k = 0; k < 4; ++k) of[LCT::internal::Tet_face_key(tets[t][(k + 1) % 4], tets[t][(k + 2) % 4], tets[t][(k + 3) % 4])] = int(4 * t + k);
+    for(auto& g : bf) {
+      const int x = bmap[g[0]], y = bmap[g[1]], z = bmap[g[2]];
+      const int tk = of.at(LCT::internal::Tet_face_key(x, y, z));
+      const auto& T = tets[tk / 4];
+      if(LCT::internal::signed_volume<3>({{pts[x], pts[y], pts[z], pts[T[tk % 4]]}}) > 0) std::swap(g[1], g[2]);
+    }
+  }
+  // features: edges between patches, the complex's curves; corners: the complex's corners
+  std::set<LCT::internal::Edge_key> features;
+  {
+    std::map<LCT::internal::Edge_key, std::vector<int>> ef;
+    for(int f = 0; f < int(bf.size()); ++f)
+      for(int k = 0; k < 3; ++k) ef[LCT::internal::edge_key(bf[f][k], bf[f][(k + 1) % 3])].push_back(f);
+    for(const auto& kv : ef)
+      if(kv.second.size() == 2 && !(bf_patch[kv.second[0]] == bf_patch[kv.second[1]])) features.insert(kv.first);
+  }
+  std::map<LCT::internal::Edge_key, Curve_index> complex_curve;
+  for(auto e = c3t3.edges_in_complex_begin(); e != c3t3.edges_in_complex_end(); ++e) {
+    const Vertex_handle va = e->first->vertex(e->second), vb = e->first->vertex(e->third);
+    const int a = id.count(va) ? compact[id[va]] : -1;
+    const int b = id.count(vb) ? compact[id[vb]] : -1;
+    if(a < 0 || b < 0) continue;
+    features.insert(LCT::internal::edge_key(a, b));
+    complex_curve[LCT::internal::edge_key(a, b)] = c3t3.curve_index(*e);
+  }
+  std::vector<char> fixed(bp.size(), 0);
+  std::map<int, Corner_index> corner_of;
+  for(auto vit = c3t3.vertices_in_complex_begin(); vit != c3t3.vertices_in_complex_end(); ++vit) {
+    const Vertex_handle v = vit;
+    const auto it = id.find(v);
+    if(it == id.end() || compact[it->second] < 0) continue;
+    fixed[compact[it->second]] = 1;
+    corner_of[compact[it->second]] = c3t3.corner_index(v);
+  }
+  const LCT::internal::Volume_boundary_3 b = LCT::internal::build_volume_boundary(bp, bf, feature_angle, features, fixed);
+  // our patch -> the complex's patch, our curve -> the complex's curve (if it is one)
+  std::map<int, Surface_patch_index> patch_of;
+  for(std::size_t f = 0; f < bf.size(); ++f) patch_of[b.face_patch[f]] = bf_patch[f];
+  std::map<int, Curve_index> curve_of;
+  for(const auto& e : b.edge_curve) {
+    const auto it = complex_curve.find(e.first);
+    if(it != complex_curve.end()) curve_of[e.second] = it->second;
+  }
+  LCT::internal::Tet_mesh_3 m = LCT::internal::make_tet_mesh(pts, tets, subdomain, b, bmap);
+  std::vector<int> original(m.point.size(), -1); // mesh vertex -> boundary vertex (corners)
+  for(std::size_t i = 0; i < bmap.size(); ++i) original[bmap[i]] = int(i);
+  const Mesh_optimization_return_code rc = LCT::internal::optimize_tet_mesh(m, b, metric, o, to, target, stats);
+
+  // write back
+  std::vector<Eigen::Vector3d> P;
+  std::vector<std::array<int, 4>> T;
+  std::vector<int> S, old_index;
+  m.export_arrays(P, T, &S, nullptr, nullptr, nullptr, &old_index);
+  std::vector<typename Tr::Point> points;
+  for(const auto& x : P) points.push_back(typename Tr::Point(Bare_point(x[0], x[1], x[2])));
+  std::vector<std::array<int, 5>> cells;
+  for(std::size_t t = 0; t < T.size(); ++t) cells.push_back({{T[t][0], T[t][1], T[t][2], T[t][3], 0}});
+  std::vector<int> new_id(m.point.size(), -1);
+  for(std::size_t i = 0; i < old_index.size(); ++i) new_id[old_index[i]] = int(i);
+  std::map<std::array<int, 3>, Surface_patch_index> border;
+  for(const auto& kv : m.boundary_face) {
+    std::array<int, 3> f = {{new_id[kv.first.v[0]], new_id[kv.first.v[1]], new_id[kv.first.v[2]]}};
+    std::sort(f.begin(), f.end()); // the smallest first: a circular permutation of one orientation
+    border[f] = patch_of.at(kv.second);
+    border[{{f[0], f[2], f[1]}}] = patch_of.at(kv.second);
+  }
+  c3t3.clear();
+  std::vector<Vertex_handle> vh;
+  if(!CGAL::build_triangulation<Tr, true>(tr, points, cells, border, vh))
+    throw std::runtime_error("lct_optimize_mesh_3: rebuilding the triangulation failed");
+  // subdomain indices (build_triangulation took the int field; set the complex's own)
+  for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c) c->set_subdomain_index(Subdomain_index());
+  std::map<std::array<Vertex_handle, 4>, int> cell_sub;
+  for(std::size_t t = 0; t < T.size(); ++t) {
+    std::array<Vertex_handle, 4> key = {{vh[T[t][0] + 1], vh[T[t][1] + 1], vh[T[t][2] + 1], vh[T[t][3] + 1]}};
+    std::sort(key.begin(), key.end());
+    cell_sub[key] = S[t];
+  }
+  for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c) {
+    std::array<Vertex_handle, 4> key = {{c->vertex(0), c->vertex(1), c->vertex(2), c->vertex(3)}};
+    std::sort(key.begin(), key.end());
+    const auto it = cell_sub.find(key);
+    if(it != cell_sub.end()) c->set_subdomain_index(subdomain_of.at(it->second));
+  }
+  c3t3.rescan_after_load_of_triangulation();
+  // features and corners, vertex dimensions and indices
+  for(const auto& kv : m.feature_edge) {
+    const int a = new_id[int(kv.first >> 32)], bb = new_id[int(kv.first & 0xffffffffu)];
+    const auto it = curve_of.find(kv.second);
+    if(a < 0 || bb < 0 || it == curve_of.end()) continue;
+    c3t3.add_to_complex(vh[a + 1], vh[bb + 1], it->second);
+  }
+  for(std::size_t i = 0; i < old_index.size(); ++i) {
+    const int v = old_index[i];
+    const Vertex_handle h = vh[i + 1];
+    switch(m.kind[v]) {
+    case LCT::internal::TET_CORNER: {
+      const auto it = corner_of.find(original[v]);
+      if(it != corner_of.end()) c3t3.add_to_complex(h, it->second);
+      else { c3t3.set_dimension(h, 1); }
+      break;
+    }
+    case LCT::internal::TET_CURVE: {
+      c3t3.set_dimension(h, 1);
+      const auto it = curve_of.find(m.ref[v]);
+      if(it != curve_of.end()) c3t3.set_index(h, Index(it->second));
+      break;
+    }
+    case LCT::internal::TET_SURFACE:
+      c3t3.set_dimension(h, 2);
+      c3t3.set_index(h, Index(patch_of.at(m.ref[v])));
+      break;
+    default: {
+      c3t3.set_dimension(h, 3);
+      // the subdomain of one incident cell
+      const auto c = h->cell();
+      if(c3t3.is_in_complex(c)) c3t3.set_index(h, Index(c3t3.subdomain_index(c)));
+      break;
+    }
+    }
+  }
+  return rc;
+}
+
 } // namespace CGAL
 
 #endif // CGAL_LCT_OPTIMIZE_MESH_3_H

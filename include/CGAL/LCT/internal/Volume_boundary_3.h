@@ -49,10 +49,12 @@ struct Volume_boundary_3
 };
 
 /// Builds the boundary from a closed, consistently oriented triangle surface. Sharp edges (normal
-/// angle above `feature_angle_deg`) and `extra_features` are feature curves.
+/// angle above `feature_angle_deg`) and `extra_features` are feature curves; `fixed` vertices are
+/// corners.
 /// \throws Invalid_input_error on an empty, open, non-manifold or degenerate surface
 inline Volume_boundary_3 build_volume_boundary(const std::vector<Vec<3>>& p, const std::vector<std::array<int, 3>>& f,
-                                               double feature_angle_deg, const std::set<Edge_key>& extra_features = {})
+                                               double feature_angle_deg, const std::set<Edge_key>& extra_features = {},
+                                               const std::vector<char>& fixed = {})
 {
   validate_surface(p, f);
   {
@@ -70,7 +72,7 @@ inline Volume_boundary_3 build_volume_boundary(const std::vector<Vec<3>>& p, con
   std::set<Edge_key> features = detect_feature_edges(p, f, feature_angle_deg);
   features.insert(extra_features.begin(), extra_features.end());
   Triangle_mesh<3> m;
-  build_surface_mesh(p, f, features, {}, m); // throws on non-manifold / inconsistent orientation
+  build_surface_mesh(p, f, features, fixed, m); // throws on non-manifold / inconsistent orientation
   b.curves = m.segments;
   // patches: faces connected across non-feature edges
   const int nf = int(f.size());

@@ -1,0 +1,125 @@
+// lct_optimize_mesh_3 on the result of make_mesh_3 (issue #3): the complex stays valid, its
+// bookkeeping (subdomains, surface patches, curves, corners) is rebuilt, the metric dihedral
+// angles improve, and boundary vertices stay on the domain's surface.
+#include <CGAL/lct_optimize_mesh_3.h>
+#include <CGAL/LCT/mesh_volume_3.h>
+#include <CGAL/LCT/Quality_report_3.h>
+#include <CGAL/LCT/Uniform_metric_field.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Mesh_triangulation_3.h>
+#include <CGAL/Mesh_complex_3_in_triangulation_3.h>
+#include <CGAL/Mesh_criteria_3.h>
+#include <CGAL/Polyhedral_mesh_domain_with_features_3.h>
+#include <CGAL/make_mesh_3.h>
+#include <CGAL/Surface_mesh.h>
+#include <gtest/gtest.h>
+
+namespace {
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Polyhedron;
+typedef CGAL::Polyhedral_mesh_domain_with_features_3<K, Polyhedron> Domain;
+typedef CGAL::Mesh_triangulation_3<Domain, CGAL::Default, CGAL::Sequential_tag>::type Tr;
+typedef CGAL::Mesh_complex_3_in_triangulation_3<Tr, Domain::Corner_index, Domain::Curve_index> C3t3;
+typedef CGAL::Mesh_criteria_3<Tr> Criteria;
+
+void arrays(const C3t3& c3t3, std::vector<Eigen::Vector3d>& pts, std::vector<std::array<int, 4>>& tets)
+{
+  std::map<Tr::Vertex_handle, int> id;
+  for(auto c = c3t3.cells_in_complex_begin(); c != c3t3.cells_in_complex_end(); ++c) {
+    std::array<int, 4> t;
+    for(int k = 0; k < 4; ++k) {
+      const auto v = c->vertex(k);
+      if(!id.count(v)) {
+        id[v] = int(pts.size());
+        const auto& p = c3t3.triangulation().point(v);
+        pts.emplace_back(p.x(), p.y(), p.z());
+      }
+      t[k] = id[v];
+    }
+    tets.push_back(t);
+  }
+}
+} // namespace
+
+TEST(LctOptimizeMesh3_, AfterMakeMesh3TheComplexStaysValidAndImproves)
+{
+  std::vector<Eigen::Vector3d> bp;
+  std::vector<std::array<int, 3>> bf;
+  CGAL::LCT::box_surface(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 1, 1), 1, bp, bf);
+  Polyhedron poly;
+  std::vector<Polyhedron::Vertex_index> vi;
+  for(const auto& p : bp) vi.push_back(poly.add_vertex(K::Point_3(p[0], p[1], p[2])));
+  for(const auto& f : bf) poly.add_face(vi[f[0]], vi[f[1]], vi[f[2]]);
+  Domain domain(poly);
+  domain.detect_features();
+  Criteria criteria(CGAL::parameters::edge_size = 0.15, CGAL::parameters::facet_size = 0.15,
+                    CGAL::parameters::facet_distance = 0.01, CGAL::parameters::cell_size = 0.15,
+                    CGAL::parameters::cell_radius_edge_ratio = 3);
+  C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, CGAL::parameters::no_perturb(), CGAL::parameters::no_exude());
+  const CGAL::LCT::Uniform_metric_field<3> metric(Eigen::Vector3d(400., 100., 100.).asDiagonal().toDenseMatrix());
+  std::vector<Eigen::Vector3d> p0, p1;
+  std::vector<std::array<int, 4>> t0, t1;
+  arrays(c3t3, p0, t0);
+  for(auto& t : t0)
+    if(CGAL::LCT::internal::signed_volume<3>({{p0[t[0]], p0[t[1]], p0[t[2]], p0[t[3]]}}) < 0) std::swap(t[2], t[3]);
+  const auto q0 = CGAL::LCT::compute_quality_report_3(p0, t0, metric);
+  const std::size_t corners0 = c3t3.number_of_vertices_in_complex(), edges0 = c3t3.number_of_edges_in_complex();
+  ASSERT_EQ(corners0, 8u);
+  ASSERT_GT(edges0, 12u);
+
+  const auto rc = CGAL::lct_optimize_mesh_3(c3t3, domain, metric, CGAL::LCT::parameters::maximum_running_time(60.));
+  EXPECT_NE(rc, CGAL::MESH_OPTIMIZATION_UNKNOWN_ERROR);
+  EXPECT_TRUE(c3t3.triangulation().tds().is_valid());
+  arrays(c3t3, p1, t1);
+  const auto q1 = CGAL::LCT::compute_quality_report_3(p1, t1, metric);
+  std::printf("make_mesh_3: %zu v, dihedral min/avg %.2f/%.2f, slivers %zu; after lct_optimize_mesh_3: %zu v, %.2f/%.2f, slivers %zu\n",
+              q0.vertices, q0.theta.min, q0.theta.avg, q0.slivers, q1.vertices, q1.theta.min, q1.theta.avg, q1.slivers);
+  EXPECT_EQ(q1.inverted, 0u);
+  EXPECT_GT(q1.theta.min, q0.theta.min);
+  EXPECT_GT(q1.theta.avg, q0.theta.avg);
+  EXPECT_EQ(q1.slivers, 0u);
+  // the complex: cells, boundary facets bounding them, corners and curves
+  EXPECT_EQ(c3t3.number_of_cells_in_complex(), t1.size());
+  double vol = 0.;
+  for(const auto& t : t1) vol += CGAL::LCT::internal::signed_volume<3>({{p1[t[0]], p1[t[1]], p1[t[2]], p1[t[3]]}});
+  EXPECT_NEAR(std::abs(vol), 1., 1e-9);
+  std::size_t nb = 0;
+  for(auto f = c3t3.facets_in_complex_begin(); f != c3t3.facets_in_complex_end(); ++f) {
+    ++nb;
+    EXPECT_NE(c3t3.is_in_complex(f->first), c3t3.is_in_complex(f->first->neighbor(f->second)));
+  }
+  EXPECT_EQ(nb, CGAL::LCT::internal::boundary_faces_of(p1, [&] { auto t = t1; for(auto& x : t) if(CGAL::LCT::internal::signed_volume<3>({{p1[x[0]], p1[x[1]], p1[x[2]], p1[x[3]]}}) < 0) std::swap(x[2], x[3]); return t; }()).size());
+  EXPECT_EQ(c3t3.number_of_vertices_in_complex(), 8u);
+  EXPECT_GT(c3t3.number_of_edges_in_complex(), 12u);
+  // pure relaxation (the paper's "MMG3D-LCT" mode) on a fresh make_mesh_3 result: vertex count kept
+  {
+    C3t3 c2 = CGAL::make_mesh_3<C3t3>(domain, criteria, CGAL::parameters::no_perturb(), CGAL::parameters::no_exude());
+    std::vector<Eigen::Vector3d> pa, pb;
+    std::vector<std::array<int, 4>> ta, tb;
+    arrays(c2, pa, ta);
+    const CGAL::LCT::Uniform_metric_field<3> coarse(Eigen::Vector3d(64., 16., 16.).asDiagonal().toDenseMatrix());
+    for(auto& t : ta)
+      if(CGAL::LCT::internal::signed_volume<3>({{pa[t[0]], pa[t[1]], pa[t[2]], pa[t[3]]}}) < 0) std::swap(t[2], t[3]);
+    const auto qa = CGAL::LCT::compute_quality_report_3(pa, ta, coarse);
+    CGAL::lct_optimize_mesh_3(c2, domain, coarse, CGAL::LCT::parameters::relaxation_only(true));
+    arrays(c2, pb, tb);
+    const auto qb = CGAL::LCT::compute_quality_report_3(pb, tb, coarse);
+    std::printf("relaxation only: dihedral min/avg %.2f/%.2f -> %.2f/%.2f, slivers %zu -> %zu\n", qa.theta.min, qa.theta.avg,
+                qb.theta.min, qb.theta.avg, qa.slivers, qb.slivers);
+    EXPECT_EQ(c2.number_of_vertices_in_complex(), 8u);
+    EXPECT_EQ(qb.vertices, pa.size());
+    EXPECT_GT(qb.theta.min, qa.theta.min);
+    EXPECT_GT(qb.theta.avg, qa.theta.avg);
+    EXPECT_TRUE(c2.triangulation().tds().is_valid());
+  }
+  // boundary vertices on the cube's surface, every vertex inside
+  for(auto v = c3t3.triangulation().finite_vertices_begin(); v != c3t3.triangulation().finite_vertices_end(); ++v) {
+    const auto& p = c3t3.triangulation().point(v);
+    const double x[3] = {p.x(), p.y(), p.z()};
+    double d = 1.;
+    for(double c : x) { EXPECT_GE(c, -1e-12); EXPECT_LE(c, 1 + 1e-12); d = std::min(d, std::min(std::abs(c), std::abs(1 - c))); }
+    if(c3t3.in_dimension(v) <= 2) EXPECT_LE(d, 1e-9 * std::sqrt(3.)) << "boundary vertex off the surface";
+    else EXPECT_GT(d, 0.);
+  }
+}
