@@ -92,7 +92,8 @@ int main(int argc, char** argv)
       lct.tets = lct.q.tetrahedra;
       print(lct);
       std::cout << "    slivers before/after the sliver pass: " << st.tetrahedra.slivers_before << "/" << st.tetrahedra.slivers_after
-                << ", relaxation " << fmt(st.optimizer.relaxation_seconds, 2) << " s of " << fmt(st.optimizer.seconds, 2) << " s\n";
+                << ", relaxation " << fmt(st.optimizer.relaxation_seconds, 2) << " s and quality post-passes "
+                << fmt(st.tetrahedra.post_seconds, 2) << " s of " << fmt(st.optimizer.seconds, 2) << " s\n";
       if(!peers) continue;
       // TetGen's isotropic quality mesher, maximum volume chosen for about our vertex count
       double vol = 0.;

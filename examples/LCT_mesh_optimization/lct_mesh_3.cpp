@@ -41,7 +41,7 @@ static void usage(std::ostream& os)
         "  --feature-angle DEG       boundary edges sharper than DEG are feature curves (default 60)\n"
         "  --sliver-bound DEG        sliver pass on tets with a metric dihedral angle <= DEG (default 15, 0: none)\n"
         "  --tolerance EPS           how far boundary changes (collapses, flips) may move the boundary,\n"
-        "                            relative to the bounding-box diagonal (default 1e-3)\n"
+        "                            relative to the bounding-box diagonal (default 3e-3)\n"
         "  --iterations K            maximum outer iterations\n"
         "  --time-limit S            seconds\n"
         "  --box-divisions N         box surface start grid, N segments per box edge (default 2)\n"
@@ -90,7 +90,7 @@ int main(int argc, char** argv)
 {
   std::string box, surface_file, initial_file, metric_name = "fig14", out_file, report_file, sol_file;
   double metric_scale = 1., target_edge_length = 1.07, edge_length_ratio = 1.5, feature_angle = 60., sliver_bound = 15.;
-  double time_limit = 0., tolerance = 1e-3;
+  double time_limit = 0., tolerance = 3e-3;
   long vertices = 0, iterations = 0, box_div = 2;
   bool refine = true, quiet = false;
   try {

@@ -70,7 +70,7 @@ void volume_options_from_np(const NP& np, Optimizer_options& o, Tet_options& to,
   to.sliver_bound = choose_parameter(get_parameter(np, lnp::sliver_bound), 15.);
   if(!(to.sliver_bound >= 0 && to.sliver_bound < 70.6)) throw Invalid_input_error("sliver_bound must be in [0, 70.5] degrees");
   to.sliver_pass = to.sliver_bound > 0;
-  to.boundary_tolerance = choose_parameter(get_parameter(np, lnp::geometric_tolerance), 1e-3);
+  to.boundary_tolerance = choose_parameter(get_parameter(np, lnp::geometric_tolerance), 3e-3);
   if(!(to.boundary_tolerance >= 0)) throw Invalid_input_error("geometric_tolerance must be >= 0");
   target_vertices = choose_parameter(get_parameter(np, lnp::number_of_vertices), std::size_t(0));
   feature_angle = choose_parameter(get_parameter(np, lnp::feature_angle), 60.);
@@ -143,9 +143,10 @@ inline void export_tet_mesh(const Tet_mesh_3& m, Tetrahedral_mesh_3& out)
   `do_freeze`, `target_edge_length` (1.07, calibrated to the paper's density), `edge_length_ratio` (beta, 1.5), `relaxation_only`
   (false; true keeps the vertex count: the paper's "MMG3D-LCT" mode), `number_of_vertices`,
   `sliver_bound` (15 degrees; 0 disables the sliver pass), `feature_angle` (60),
-  `geometric_tolerance` (1e-3, relative to the bounding-box diagonal: how far a boundary change
-  (collapse, 2-2 flip, sliver removal) may move the boundary away from the input surface; looser
-  than the surface remesher's 1e-4 so that a boundary finer than the metric can coarsen), `quality_guard` (0.1), `flip_area_floor` (1e-8 of the bounding-box
+  `geometric_tolerance` (3e-3, relative to the bounding-box diagonal: how far a boundary change
+  (collapse, 2-2 flip, sliver removal) may move the boundary away from the input surface; about
+  MMG3D's default Hausdorff bound of 0.01 on a unit domain, looser than the surface remesher's
+  1e-4 so that a boundary finer than the metric can coarsen), `quality_guard` (0.1), `flip_area_floor` (1e-8 of the bounding-box
   volume), `visitor`.
 
   \throws Invalid_input_error on an empty mesh, an inverted or degenerate tetrahedron, a

@@ -35,11 +35,13 @@ struct Tet_options
 {
   double sliver_bound = 15.;        // degrees, smallest metric dihedral angle of a sliver
   bool sliver_pass = true;
-  double boundary_tolerance = 1e-3; // relative to the bounding-box diagonal: boundary changes
+  double boundary_tolerance = 3e-3; // relative to the bounding-box diagonal: boundary changes
   int max_ring = 7;                 // largest edge-removal ring (at most 7)
   int sliver_rounds = 6;
-  double rho_bound = 1.5;             // radius-edge pass on the tetrahedra above it; 0 disables it
+  double rho_bound = 1.1;             // radius-edge pass on the tetrahedra above it; 0 disables it
+  double rho_perturbation_bound = 1.0; // ... with vertex perturbations above this ratio
   double rho_pass_min_dihedral = 20.; // ... which may not create a tetrahedron below this angle
+                                      // (nor below the mesh's smallest one)
   double flip_move_bound = 0.01;    // metric move after which a vertex's star is re-flipped
   double worst_element_bound = 25.; // degrees; 0 disables the worst-element pass
   unsigned seed = 1;
@@ -50,6 +52,7 @@ struct Tet_statistics
   std::size_t flips_23 = 0, edge_removals = 0, flips_22 = 0;
   std::size_t slivers_before = 0, slivers_after = 0;
   std::size_t flip_passes = 0, flip_candidates = 0;
+  double post_seconds = 0.; // sliver, worst-element and radius-edge passes
   std::size_t sliver_flips = 0, sliver_collapses = 0, sliver_perturbations = 0, sliver_removals = 0;
 };
 
@@ -689,8 +692,9 @@ public:
     std::normal_distribution<double> g(0., 1.);
     bool improved = false;
     double q = q0;
-    for(int trial = 0; trial < 24; ++trial) {
-      const double r = lmin * (trial < 12 ? 0.1 : 0.03);
+    const int trials = c == RADIUS_EDGE ? 8 : 24;
+    for(int trial = 0; trial < trials; ++trial) {
+      const double r = lmin * (trial < trials / 2 ? 0.1 : 0.03);
       Point d(g(m_rng), g(m_rng), g(m_rng));
       d = r * d.normalized();
       Point p = m.point[v] + d;
@@ -779,6 +783,13 @@ public:
   void radius_edge_pass()
   {
     Tet_mesh_3& m = m_mesh;
+    // the pass may not create a tetrahedron below the mesh's current smallest dihedral angle
+    // (nor below rho_pass_min_dihedral)
+    const double floor0 = m_to.rho_pass_min_dihedral;
+    double dmin = 180.;
+    for(int t = 0; t < int(m.tet.size()); ++t)
+      if(m.alive[t]) dmin = std::min(dmin, tet_min_dihedral(m.tet[t]));
+    m_to.rho_pass_min_dihedral = std::max(floor0, dmin);
     static const int E[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
     for(int round = 0; round < 4; ++round) {
       std::vector<std::pair<double, int>> bad;
@@ -792,7 +803,7 @@ public:
       std::size_t changed = 0;
       for(const auto& b : bad) {
         const int t = b.second;
-        if(time_is_up()) return;
+        if(time_is_up()) { m_to.rho_pass_min_dihedral = floor0; return; }
         if(!m.alive[t] || tet_rho(m.tet[t]) <= m_to.rho_bound) continue;
         const Tet T = m.tet[t];
         if(flip_pass(RADIUS_EDGE, {t}) > 0) { ++changed; continue; }
@@ -804,13 +815,15 @@ public:
         for(int i = 0; i < 6 && !done && m_opt.refine; ++i)
           done = collapse_edge(T[E[order[i].second][0]], T[E[order[i].second][1]], RADIUS_EDGE);
         if(done) { ++changed; continue; }
-        // perturbation of its vertices (lowering the star's largest ratio)
+        // perturbation of its vertices (lowering the star's largest ratio), for the worst ones
+        if(-b.first <= m_to.rho_perturbation_bound) continue;
         for(int v : T)
           if(m.vertex_alive[v] && perturb(v, RADIUS_EDGE)) { done = true; flip_pass(RADIUS_EDGE, std::vector<int>(m.inc[v])); }
         if(done) ++changed;
       }
       if(changed == 0) break;
     }
+    m_to.rho_pass_min_dihedral = floor0;
   }
 
   // ------------------------------------------------------------------ outer loop
@@ -876,6 +889,7 @@ public:
       }
     }
     m_tstats.slivers_before = slivers(m_to.sliver_bound).size();
+    const double t_post = m_timer.time();
     if(m_to.sliver_pass && !time_is_up()) {
       sliver_pass(m_to.sliver_bound);
       // then the same operations on the worst remaining tetrahedra (a departure from the paper,
@@ -884,6 +898,7 @@ public:
       if(m_to.rho_bound > 0) radius_edge_pass();
     }
     m_tstats.slivers_after = slivers(m_to.sliver_bound).size();
+    m_tstats.post_seconds = m_timer.time() - t_post;
     m_stats.seconds = m_timer.time();
     return rc;
   }
