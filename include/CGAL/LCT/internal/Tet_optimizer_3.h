@@ -78,7 +78,7 @@ public:
 
   Tet_optimizer_3(Tet_mesh_3& m, const Volume_boundary_3& b, const MetricField& metric, const Optimizer_options& o,
                   const Tet_options& to = Tet_options(), double metric_scale = 1.)
-    : m_mesh(m), m_b(b), m_metric(metric), m_opt(o), m_to(to), m_scale(metric_scale),
+    : m_mesh(m), m_b(b), m_opt(o), m_to(to),
       m_field{&metric, metric_scale}, m_rng(to.seed)
   {
     m_floor = o.flip_area_floor * b.bbox_volume();
@@ -249,15 +249,14 @@ public:
     return metric_min_dihedral(m_mesh.points(t), m_mesh.simplex_tensor(t));
   }
 
-  /// score of a set of tetrahedra (lower is better for ENERGY, higher for DIHEDRAL)
-  bool better(const std::vector<Tet>& nt, const std::vector<Tet>& ot, Criterion c, double& score) const
+  /// may the tetrahedra `ot` be replaced by `nt` under criterion c?
+  bool better(const std::vector<Tet>& nt, const std::vector<Tet>& ot, Criterion c) const
   {
     const Tet_mesh_3& m = m_mesh;
     if(c == ENERGY) {
       double eo = 0., en = 0., qo = 1., qn = 1.;
       for(const Tet& t : ot) eo += m.energy(t);
       for(const Tet& t : nt) en += m.energy(t);
-      score = en;
       if(!(en < eo * (1. - 1e-12))) return false;
       if(m_opt.quality_guard <= 0) return true;
       for(const Tet& t : ot) qo = std::min(qo, m.mean_ratio(t));
@@ -267,7 +266,6 @@ public:
     double qo = 180., qn = 180.;
     for(const Tet& t : ot) qo = std::min(qo, criterion_quality(t, c));
     for(const Tet& t : nt) qn = std::min(qn, criterion_quality(t, c));
-    score = -qn;
     return qn > qo + 1e-9;
   }
 
@@ -301,8 +299,7 @@ public:
     m_new = {{{a, b, e, d}}, {{b, cc, e, d}}, {{cc, a, e, d}}};
     m_old = {m.tet[t], m.tet[u]};
     if(!volumes_ok(m_new, m.volume(m_old[0]) + m.volume(m_old[1]))) return false;
-    double score;
-    if(!better(m_new, m_old, c, score)) return false;
+    if(!better(m_new, m_old, c)) return false;
     m.replace({t, u}, m_new);
     ++m_tstats.flips_23;
     return true;
@@ -730,8 +727,7 @@ public:
       const Point ctr = (m.point[x] + m.point[y] + m.point[o[i]]) / 3.;
       if(m_b.distance(TET_SURFACE, patch, ctr) > m_tol) return false;
     }
-    // the edge (x, y) is interior now: its vertices stay on the surface, and no other
-    // tetrahedron may lose its last interior connection: keep it simple, require the tet count
+    // the faces (x, y, o_i) become boundary faces; the edge (o_0, o_1) leaves the boundary
     m.boundary_face.erase(Tet_face_key(T[(bf[0] + 1) % 4], T[(bf[0] + 2) % 4], T[(bf[0] + 3) % 4]));
     m.boundary_face.erase(Tet_face_key(T[(bf[1] + 1) % 4], T[(bf[1] + 2) % 4], T[(bf[1] + 3) % 4]));
     m.boundary_face[Tet_face_key(x, y, o[0])] = patch;
@@ -909,10 +905,8 @@ public:
 private:
   Tet_mesh_3& m_mesh;
   const Volume_boundary_3& m_b;
-  const MetricField& m_metric;
   Optimizer_options m_opt;
   Tet_options m_to;
-  double m_scale;
   Field m_field;
   double m_floor = 0., m_tol = 0.;
   std::mt19937 m_rng;
