@@ -56,15 +56,16 @@ struct Tet_statistics
   std::size_t sliver_flips = 0, sliver_collapses = 0, sliver_perturbations = 0, sliver_removals = 0;
 };
 
-/// the six metric dihedral angles of a tetrahedron: smallest one (degrees)
-inline double metric_min_dihedral(const Simplex_points<3>& P0, const Mat<3>& H)
+/// smallest dihedral angle (degrees) and radius-edge ratio of a tetrahedron in the metric H
+inline double metric_min_dihedral(const Simplex_points<3>& P0, const Mat<3>& H, double* rho = nullptr)
 {
   const Mat<3> Lt = Eigen::LLT<Mat<3>>(H).matrixU();
   Simplex_points<3> P;
   for(int i = 0; i < 4; ++i) P[i] = Lt * P0[i];
   std::array<double, 6> d;
-  double rho;
-  tetrahedron_angles(P, d, rho);
+  double r;
+  tetrahedron_angles(P, d, r);
+  if(rho) *rho = r;
   return *std::min_element(d.begin(), d.end());
 }
 
@@ -230,13 +231,8 @@ public:
   double shape_quality(const Simplex_points<3>& P0, const Tensor& H, Criterion c) const
   {
     if(c != RADIUS_EDGE) return metric_min_dihedral(P0, H);
-    const Mat<3> Lt = Eigen::LLT<Mat<3>>(H).matrixU();
-    Simplex_points<3> P;
-    for(int i = 0; i < 4; ++i) P[i] = Lt * P0[i];
-    std::array<double, 6> d;
     double rho;
-    tetrahedron_angles(P, d, rho);
-    const double dmin = *std::min_element(d.begin(), d.end());
+    const double dmin = metric_min_dihedral(P0, H, &rho);
     return dmin < m_to.rho_pass_min_dihedral ? -1e3 + dmin : -rho;
   }
   double tet_rho(const Tet& t) const
