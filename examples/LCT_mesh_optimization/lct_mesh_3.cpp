@@ -5,6 +5,7 @@
 
 #include <CGAL/LCT/mesh_volume_3.h>
 #include <CGAL/LCT/Paper_metric_fields_3.h>
+#include <CGAL/LCT/Interpolated_metric_field.h>
 #include <CGAL/LCT/Quality_report_3.h>
 #include <CGAL/LCT/IO/Medit.h>
 #include <CGAL/LCT/IO/VTU.h>
@@ -17,6 +18,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -33,6 +35,9 @@ static void usage(std::ostream& os)
         "  --surface FILE            closed triangle surface (OFF, OBJ, PLY, STL, .mesh): TetGen start mesh\n"
         "  --initial FILE.mesh       tetrahedral start mesh (Medit Tetrahedra)\n"
         "  --metric NAME             fig14 (default), fig15, fig16, fig1r (Fu et al. 2014, Section 4.3)\n"
+        "  --metric-sol F.sol        metric tensors (m11 m12 m22 m13 m23 m33) at the vertices of\n"
+        "  --metric-mesh F.mesh      this background tetrahedral mesh, linearly interpolated\n"
+        "                            (as written by MMG3D, Gmsh or --metric-out); instead of --metric\n"
         "  --metric-scale S          metric times S (more vertices: S^1.5 times)\n"
         "  --vertices N              aim at N vertices (the metric is scaled)\n"
         "  --target-edge-length L    target metric edge length (default 1.07: the paper's density)\n"
@@ -88,7 +93,9 @@ static double parse_number(const std::string& s, const char* what)
 
 int main(int argc, char** argv)
 {
-  std::string box, surface_file, initial_file, metric_name = "fig14", out_file, report_file, sol_file;
+  std::string box, surface_file, initial_file, metric_name = "fig14", out_file, report_file, sol_file,
+              metric_sol, metric_mesh;
+  bool metric_named = false;
   double metric_scale = 1., target_edge_length = 1.07, edge_length_ratio = 1.5, feature_angle = 60., sliver_bound = 15.;
   double time_limit = 0., tolerance = 3e-3;
   long vertices = 0, iterations = 0, box_div = 2;
@@ -103,7 +110,9 @@ int main(int argc, char** argv)
       if(a == "--box") box = next();
       else if(a == "--surface") surface_file = next();
       else if(a == "--initial") initial_file = next();
-      else if(a == "--metric") metric_name = next();
+      else if(a == "--metric") { metric_name = next(); metric_named = true; }
+      else if(a == "--metric-sol") metric_sol = next();
+      else if(a == "--metric-mesh") metric_mesh = next();
       else if(a == "--metric-scale") metric_scale = parse_number(next(), "--metric-scale");
       else if(a == "--vertices") vertices = long(parse_number(next(), "--vertices"));
       else if(a == "--target-edge-length") target_edge_length = parse_number(next(), "--target-edge-length");
@@ -129,7 +138,21 @@ int main(int argc, char** argv)
     if(box_div < 1 || box_div > 200) throw Invalid_input_error("--box-divisions must be in [1, 200]");
     if(!refine && initial_file.empty() && surface_file.empty())
       throw Invalid_input_error("--no-refine keeps the vertex count: it needs --initial (a box start mesh has only its corners)");
-    const CGAL::LCT::paper::Any_metric_field_3 metric = CGAL::LCT::paper::named_metric_3(metric_name, metric_scale);
+    if(metric_sol.empty() != metric_mesh.empty()) throw Invalid_input_error("--metric-sol and --metric-mesh must be given together");
+    if(!metric_sol.empty() && metric_named) throw Invalid_input_error("give --metric or --metric-sol/--metric-mesh, not both");
+    CGAL::LCT::paper::Any_metric_field_3 metric;
+    if(!metric_sol.empty()) {
+      if(!(metric_scale > 0) || !std::isfinite(metric_scale)) throw Invalid_input_error("--metric-scale must be positive and finite");
+      auto bg = std::make_shared<CGAL::LCT::Interpolated_metric_field_3>(
+        CGAL::LCT::Interpolated_metric_field_3::from_medit(metric_mesh, metric_sol));
+      metric.metric = [bg, metric_scale](const Eigen::Vector3d& p) { return Eigen::Matrix3d(metric_scale * (*bg)(p)); };
+      const auto bb = bg->bounding_box();
+      for(int k = 0; k < 3; ++k) { metric.lo[k] = bb[2 * k]; metric.hi[k] = bb[2 * k + 1]; }
+      metric_name = metric_sol;
+      if(!quiet) std::cerr << "lct_mesh_3: metric interpolated from " << metric_sol << " on " << metric_mesh << "\n";
+    } else {
+      metric = CGAL::LCT::paper::named_metric_3(metric_name, metric_scale);
+    }
 
     Progress progress;
     progress.quiet = quiet;

@@ -15,7 +15,7 @@
 #include <CGAL/LCT/Exceptions.h>
 #include <CGAL/LCT/Functor_metric_field.h>
 #include <CGAL/LCT/Hessian_metric_field.h>
-#include <CGAL/LCT/Interpolated_metric_field_2.h>
+#include <CGAL/LCT/Interpolated_metric_field.h>
 #include <CGAL/LCT/Paper_metric_fields_2.h>
 #include <CGAL/LCT/Scaled_metric_field.h>
 #include <CGAL/LCT/Uniform_metric_field.h>
@@ -1378,6 +1378,119 @@ TEST(Core_InterpolatedMetric, ThrowsOnBadInput)
   auto td = tris;
   td.push_back({{0, 2, 4}}); // (0,0), (1,1), (2,2): collinear
   EXPECT_THROW(Interpolated_metric_field_2(pd, td, std::vector<Mat<2>>(5, Mat<2>::Identity())), Invalid_input_error);
+}
+
+namespace {
+// the unit cube [0,1]^3 cut into six tetrahedra around the diagonal 0-6, random SPD tensors
+struct Background_3
+{
+  std::vector<Vec<3>> pts;
+  std::vector<std::array<int, 4>> tets;
+  std::vector<Mat<3>> ten;
+};
+Background_3 make_cube_background(std::mt19937& rng)
+{
+  Background_3 b;
+  for(int i = 0; i < 8; ++i) b.pts.push_back(Vec<3>(i & 1, (i >> 1) & 1, (i >> 2) & 1));
+  // the diagonal from vertex 0 (0,0,0) to vertex 7 (1,1,1); paths 0-a-b-7 through the cube
+  const int paths[6][2] = {{1, 3}, {1, 5}, {2, 3}, {2, 6}, {4, 5}, {4, 6}};
+  for(const auto& q : paths) {
+    std::array<int, 4> t = {{0, q[0], q[1], 7}};
+    if(signed_volume<3>({{b.pts[t[0]], b.pts[t[1]], b.pts[t[2]], b.pts[t[3]]}}) < 0) std::swap(t[2], t[3]);
+    b.tets.push_back(t);
+  }
+  for(int i = 0; i < 8; ++i) b.ten.push_back(random_spd<3>(rng));
+  return b;
+}
+} // namespace
+
+TEST(Core_InterpolatedMetric3, CubeOfSixTetsFillsTheCube)
+{
+  std::mt19937 rng(31);
+  const Background_3 b = make_cube_background(rng);
+  double V = 0.;
+  for(const auto& t : b.tets) V += signed_volume<3>({{b.pts[t[0]], b.pts[t[1]], b.pts[t[2]], b.pts[t[3]]}});
+  EXPECT_NEAR(V, 1., 1e-14);
+}
+
+TEST(Core_InterpolatedMetric3, LinearInsideAndClosestPointOutside)
+{
+  std::mt19937 rng(32);
+  const Background_3 b = make_cube_background(rng);
+  const Interpolated_metric_field_3 f(b.pts, b.tets, b.ten);
+  for(std::size_t i = 0; i < b.pts.size(); ++i)
+    EXPECT_LT((f(b.pts[i]) - b.ten[i]).cwiseAbs().maxCoeff(), 1e-12 * b.ten[i].cwiseAbs().maxCoeff()) << i;
+  // inside: trilinear data are not linear, but each tet's barycentric interpolation is
+  std::uniform_real_distribution<double> U(0., 1.);
+  for(const auto& T : b.tets)
+    for(int k = 0; k < 20; ++k) {
+      double l[4], s = 0.;
+      for(double& x : l) { x = -std::log(U(rng) + 1e-300); s += x; } // uniform on the simplex
+      Vec<3> x = Vec<3>::Zero();
+      Mat<3> expected = Mat<3>::Zero();
+      for(int j = 0; j < 4; ++j) { x += l[j] / s * b.pts[T[j]]; expected += l[j] / s * b.ten[T[j]]; }
+      const Mat<3> M = f(x);
+      EXPECT_LT((M - expected).cwiseAbs().maxCoeff(), 1e-9 * expected.cwiseAbs().maxCoeff()) << x.transpose();
+      EXPECT_TRUE(is_spd<3>(M));
+    }
+  const auto bb = f.bounding_box();
+  EXPECT_EQ(bb[0], 0.); EXPECT_EQ(bb[1], 1.); EXPECT_EQ(bb[4], 0.); EXPECT_EQ(bb[5], 1.);
+  const double tol = 1e-12;
+  // beyond a corner: the corner's tensor
+  EXPECT_LT((f(Vec<3>(3, 4, 5)) - b.ten[7]).cwiseAbs().maxCoeff(), tol);
+  EXPECT_LT((f(Vec<3>(-2, -0.5, -1)) - b.ten[0]).cwiseAbs().maxCoeff(), tol);
+  EXPECT_LT((f(Vec<3>(2, -1, -3)) - b.ten[1]).cwiseAbs().maxCoeff(), tol);
+  // beside an edge of the cube: the interpolation along the edge at the foot of the perpendicular
+  EXPECT_LT((f(Vec<3>(0.3, -2, -1)) - (0.7 * b.ten[0] + 0.3 * b.ten[1])).cwiseAbs().maxCoeff(), tol);
+  EXPECT_LT((f(Vec<3>(2, 2, 0.25)) - (0.75 * b.ten[3] + 0.25 * b.ten[7])).cwiseAbs().maxCoeff(), tol);
+  // beside a face of the cube: the face's interpolation at the foot (face z = 0, cut by 0-3)
+  {
+    const Vec<3> foot(0.7, 0.2, 0.); // in triangle (0, 1, 3): 0.3 * p0 + 0.5 * p1 + 0.2 * p3
+    const Mat<3> expected = 0.3 * b.ten[0] + 0.5 * b.ten[1] + 0.2 * b.ten[3];
+    EXPECT_LT((f(Vec<3>(0.7, 0.2, -5.)) - expected).cwiseAbs().maxCoeff(), 1e-10);
+    EXPECT_LT((f(foot) - expected).cwiseAbs().maxCoeff(), 1e-10);
+  }
+}
+
+TEST(Core_InterpolatedMetric3, ThrowsOnBadInputAndReadsMedit)
+{
+  std::mt19937 rng(33);
+  Background_3 b = make_cube_background(rng);
+  EXPECT_NO_THROW(Interpolated_metric_field_3(b.pts, b.tets, b.ten));
+  auto bad = b.ten;
+  bad[5](1, 1) = -3.;
+  EXPECT_THROW(Interpolated_metric_field_3(b.pts, b.tets, bad), Invalid_input_error);
+  auto badt = b.tets;
+  badt[2][1] = 8;
+  EXPECT_THROW(Interpolated_metric_field_3(b.pts, badt, b.ten), Invalid_input_error);
+  badt = b.tets;
+  badt[0] = {{0, 1, 2, 3}}; // the square z = 0: flat
+  EXPECT_THROW(Interpolated_metric_field_3(b.pts, badt, b.ten), Invalid_input_error);
+  EXPECT_THROW(Interpolated_metric_field_3(b.pts, {}, b.ten), Invalid_input_error);
+  // Medit round trip: the .sol's m11 m12 m22 m13 m23 m33 order
+  const std::string base = ::testing::TempDir() + "interp3";
+  IO::Medit_mesh m;
+  m.dimension = 3;
+  for(const auto& p : b.pts) m.vertices.push_back({{p[0], p[1], p[2]}});
+  m.vertex_refs.assign(8, 0);
+  m.tetrahedra = b.tets;
+  m.tetrahedron_refs.assign(b.tets.size(), 1);
+  IO::write_medit_mesh(base + ".mesh", m);
+  std::vector<std::array<double, 9>> rows;
+  for(const auto& M : b.ten) {
+    std::array<double, 9> r;
+    for(int i = 0; i < 9; ++i) r[i] = M(i / 3, i % 3);
+    rows.push_back(r);
+  }
+  IO::write_medit_sol(base + ".sol", IO::tensors_to_sol_3(rows));
+  const Interpolated_metric_field_3 g = Interpolated_metric_field_3::from_medit(base + ".mesh", base + ".sol");
+  for(int k = 0; k < 50; ++k) {
+    const Vec<3> x = random_vec<3>(rng, -0.5, 1.5);
+    const Interpolated_metric_field_3 f(b.pts, b.tets, b.ten);
+    EXPECT_LT((g(x) - f(x)).cwiseAbs().maxCoeff(), 1e-9 * f(x).cwiseAbs().maxCoeff());
+  }
+  // a 2D background is not a 3D one
+  EXPECT_THROW(Interpolated_metric_field_2::from_medit(base + ".mesh", base + ".sol"), File_format_error);
 }
 
 // ------------------------------------------------------------------------------------------ 10. triangle quality

@@ -479,6 +479,16 @@ TEST(Volume3_, ToolMeshesABoxAndRejectsBadInput)
   ASSERT_EQ(run_volume_tool("--initial " + out + ".mesh --metric fig14 --metric-scale 0.2 --no-refine --iterations 2 -o " +
                             out + "_relaxed.mesh"), 0);
   EXPECT_EQ(CGAL::LCT::IO::read_medit_mesh(out + "_relaxed.mesh").vertices.size(), mm.vertices.size());
+  // the metric written with the mesh, read back as a background field, gives about the same mesh
+  ASSERT_EQ(run_volume_tool("--metric-sol " + out + ".sol --metric-mesh " + out + ".mesh -o " + out + "_bg.mesh --report " +
+                            out + "_bg.json"), 0);
+  const std::size_t nbg = CGAL::LCT::IO::read_medit_mesh(out + "_bg.mesh").vertices.size();
+  EXPECT_GT(nbg, mm.vertices.size() * 0.8);
+  EXPECT_LT(nbg, mm.vertices.size() * 1.2);
+  EXPECT_NE(slurp(out + "_bg.json").find("\"slivers\": 0"), std::string::npos);
+  EXPECT_EQ(run_volume_tool("--metric-sol " + out + ".sol"), 2);                      // no background mesh
+  EXPECT_EQ(run_volume_tool("--metric-sol " + out + ".sol --metric-mesh " + out + ".mesh --metric fig14"), 2);
+  EXPECT_EQ(run_volume_tool("--metric-sol " + out + ".json --metric-mesh " + out + ".mesh"), 2); // not a .sol
   EXPECT_EQ(run_volume_tool("--metric nosuch"), 2);
   EXPECT_EQ(run_volume_tool("--box 0,1,0,1,0"), 2);
   EXPECT_EQ(run_volume_tool("--box 0,1,1,0,0,1"), 2);

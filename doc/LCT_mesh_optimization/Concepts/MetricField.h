@@ -28,6 +28,7 @@ templated on the dimension for the planned 3D meshers.
 \cgalHasModel `CGAL::LCT::Hessian_metric_field<D, HessianFunctor>`
 \cgalHasModel `CGAL::LCT::Functor_metric_field<D, F>`
 \cgalHasModel `CGAL::LCT::Interpolated_metric_field_2`
+\cgalHasModel `CGAL::LCT::Interpolated_metric_field_3`
 \cgalHasModel `CGAL::LCT::Scaled_metric_field<MetricField>`
 */
 class MetricField
