@@ -12,8 +12,12 @@
 #include <CGAL/LCT/internal/Tet_optimizer_3.h>
 #include <CGAL/Mesh_optimization_return_code.h>
 #include <CGAL/Mesh_3/tet_soup_to_c3t3.h>
+#include <CGAL/Triangulation_3.h>
 
 #include <array>
+#include <functional>
+#include <memory>
+#include <type_traits>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -36,6 +40,8 @@ struct Tetrahedral_mesh_3
   std::vector<std::array<int, 3>> boundary_faces;
   std::vector<int> boundary_patches;
   std::vector<Eigen::Matrix3d> tensors;
+  /// per vertex (output only): 3 interior, 2 on a boundary patch, 1 on a feature curve, 0 corner
+  std::vector<int> dimensions;
 };
 
 /*!
@@ -125,7 +131,100 @@ Mesh_optimization_return_code optimize_tet_mesh(Tet_mesh_3& mesh, const Volume_b
 
 inline void export_tet_mesh(const Tet_mesh_3& m, Tetrahedral_mesh_3& out)
 {
-  m.export_arrays(out.points, out.tetrahedra, &out.subdomains, &out.boundary_faces, &out.boundary_patches, &out.tensors);
+  std::vector<int> old_index;
+  m.export_arrays(out.points, out.tetrahedra, &out.subdomains, &out.boundary_faces, &out.boundary_patches, &out.tensors,
+                  &old_index);
+  out.dimensions.clear();
+  for(int v : old_index) out.dimensions.push_back(3 - int(m.kind[v]));
+}
+
+// what the cell and vertex bases of a triangulation offer
+template <typename T, typename = void> struct is_c3t3 : std::false_type {};
+template <typename T> struct is_c3t3<T, std::void_t<typename T::Cells_in_complex_iterator>> : std::true_type {};
+template <typename C, typename = void> struct has_subdomain_index : std::false_type {};
+template <typename C>
+struct has_subdomain_index<C, std::void_t<decltype(std::declval<C&>().set_subdomain_index(std::declval<const C&>().subdomain_index()))>>
+  : std::true_type {};
+template <typename V, typename = void> struct has_set_dimension : std::false_type {};
+template <typename V> struct has_set_dimension<V, std::void_t<decltype(std::declval<V&>().set_dimension(0))>> : std::true_type {};
+
+/// The subdomains of a triangulation's cells: with a subdomain index in the cell base, the cells
+/// of index `Subdomain_index()` are outside and the others get keys 1, 2, ... by index; without,
+/// every finite cell is inside with key 1
+template <typename Cell, bool = has_subdomain_index<Cell>::value>
+struct Cell_subdomains
+{
+  bool in_domain(const Cell&) const { return true; }
+  int key(const Cell&) { return 1; }
+  void set(Cell&, int) const {}
+};
+template <typename Cell>
+struct Cell_subdomains<Cell, true>
+{
+  typedef std::decay_t<decltype(std::declval<Cell&>().subdomain_index())> Subdomain_index;
+  std::vector<Subdomain_index> index; // by key - 1
+  bool in_domain(const Cell& c) const { return !(c.subdomain_index() == Subdomain_index()); }
+  int key(const Cell& c)
+  {
+    for(std::size_t k = 0; k < index.size(); ++k) if(index[k] == c.subdomain_index()) return int(k) + 1;
+    index.push_back(c.subdomain_index());
+    return int(index.size());
+  }
+  void set(Cell& c, int key) const { c.set_subdomain_index(key == 0 ? Subdomain_index() : index.at(std::size_t(key - 1))); }
+};
+
+/// Replaces the cells of `tr` by the tetrahedra `tets` (positively oriented) on the vertices
+/// `pts`; the infinite cells close the boundary, as CGAL::build_triangulation() does, for any
+/// triangulation (no Mesh_3 cell base needed). `vh[i]` is the handle of `pts[i]`.
+template <typename Tr>
+void rebuild_triangulation_3(Tr& tr, const std::vector<Eigen::Vector3d>& pts, const std::vector<std::array<int, 4>>& tets,
+                             std::vector<typename Tr::Vertex_handle>& vh)
+{
+  typedef typename Tr::Vertex_handle Vertex_handle;
+  typedef typename Tr::Cell_handle Cell_handle;
+  typedef typename Tr::Geom_traits::Point_3 Bare_point;
+  tr.tds().clear();
+  const Vertex_handle inf = tr.tds().create_vertex();
+  tr.set_infinite_vertex(inf);
+  vh.clear();
+  for(const auto& x : pts) {
+    const Vertex_handle v = tr.tds().create_vertex();
+    v->set_point(typename Tr::Point(Bare_point(x[0], x[1], x[2])));
+    vh.push_back(v);
+  }
+  std::map<std::array<Vertex_handle, 3>, std::vector<std::pair<Cell_handle, int>>> facets;
+  auto add = [&](Cell_handle c, int i) {
+    std::array<Vertex_handle, 3> f = {{c->vertex((i + 1) % 4), c->vertex((i + 2) % 4), c->vertex((i + 3) % 4)}};
+    std::sort(f.begin(), f.end());
+    auto& l = facets[f];
+    if(l.size() >= 2) throw std::runtime_error("rebuild_triangulation_3: a facet of more than two cells");
+    l.emplace_back(c, i);
+  };
+  for(const auto& t : tets) {
+    const Cell_handle c = tr.tds().create_cell(vh[t[0]], vh[t[1]], vh[t[2]], vh[t[3]]);
+    for(int j = 0; j < 4; ++j) {
+      if(vh[t[j]]->cell() == Cell_handle()) vh[t[j]]->set_cell(c);
+      add(c, j);
+    }
+  }
+  std::vector<std::pair<Cell_handle, int>> open;
+  for(const auto& kv : facets)
+    if(kv.second.size() == 1) open.push_back(kv.second[0]);
+  for(const auto& ci : open) {
+    const Cell_handle c = ci.first;
+    const int i = ci.second;
+    // the orientation of CGAL::build_infinite_cells()
+    const Cell_handle o = (i == 0 || i == 2)
+                            ? tr.tds().create_cell(inf, c->vertex((i + 2) % 4), c->vertex((i + 1) % 4), c->vertex((i + 3) % 4))
+                            : tr.tds().create_cell(inf, c->vertex((i + 3) % 4), c->vertex((i + 1) % 4), c->vertex((i + 2) % 4));
+    if(inf->cell() == Cell_handle()) inf->set_cell(o);
+    for(int j = 0; j < 4; ++j) add(o, j);
+  }
+  tr.tds().set_dimension(3);
+  for(const auto& kv : facets) {
+    if(kv.second.size() != 2) throw std::runtime_error("rebuild_triangulation_3: the boundary is not closed");
+    tr.tds().set_adjacency(kv.second[0].first, kv.second[0].second, kv.second[1].first, kv.second[1].second);
+  }
 }
 
 } // namespace internal
@@ -192,7 +291,8 @@ Mesh_optimization_return_code optimize_tetrahedral_mesh(Tetrahedral_mesh_3& mesh
   error of `LCT::optimize_tetrahedral_mesh()`
 */
 template <typename C3T3, typename MeshDomain, typename MetricField, typename CGAL_NP_TEMPLATE_PARAMETERS>
-Mesh_optimization_return_code lct_optimize_mesh_3(C3T3& c3t3, const MeshDomain& /* domain */, const MetricField& metric,
+std::enable_if_t<LCT::internal::is_c3t3<C3T3>::value, Mesh_optimization_return_code>
+lct_optimize_mesh_3(C3T3& c3t3, const MeshDomain& /* domain */, const MetricField& metric,
                                                   const CGAL_NP_CLASS& np = parameters::default_values(),
                                                   LCT::Volume_statistics* stats = nullptr)
 {
@@ -392,6 +492,79 @@ Mesh_optimization_return_code lct_optimize_mesh_3(C3T3& c3t3, const MeshDomain& 
     }
     }
   }
+  return rc;
+}
+
+/*!
+  \ingroup PkgLCTRef
+  LCT optimisation of a plain `Triangulation_3` (a `Delaunay_triangulation_3`, the result of
+  `convert_to_triangulation_3()`, or a triangulation built from a tetrahedron soup), in the style
+  of `tetrahedral_isotropic_remeshing()` on a triangulation. The domain is the set of finite
+  cells, or, when the cell base has a subdomain index (`Remeshing_cell_base_3`,
+  `Mesh_cell_base_3`), the finite cells whose index is not the default `Subdomain_index()` (0,
+  outside), as in Tetrahedral_remeshing. The boundary is the boundary of that domain (for a
+  Delaunay triangulation, its convex hull): boundary vertices slide on it, vertices of its sharp
+  edges (`feature_angle`) slide along them, corners stay. Same named parameters as
+  `LCT::optimize_tetrahedral_mesh()`.
+
+  Afterwards the triangulation holds the optimised domain cells only (outside cells are dropped;
+  the infinite cells close the boundary), it is no longer Delaunay nor regular (do not insert
+  points with Delaunay predicates), and when the bases have them, cells keep their subdomain
+  index and vertices get their dimension (3 interior, 2 surface, 1 feature curve, 0 corner).
+
+  \throws Invalid_input_error if the triangulation is not 3-dimensional, has no domain cell, has
+  neighbouring cells of two subdomains (internal interfaces are not supported yet), or on any
+  error of `LCT::optimize_tetrahedral_mesh()`
+*/
+template <typename GT, typename TDS, typename SLDS, typename MetricField, typename CGAL_NP_TEMPLATE_PARAMETERS>
+Mesh_optimization_return_code lct_optimize_mesh_3(Triangulation_3<GT, TDS, SLDS>& tr, const MetricField& metric,
+                                                  const CGAL_NP_CLASS& np = parameters::default_values(),
+                                                  LCT::Volume_statistics* stats = nullptr)
+{
+  typedef Triangulation_3<GT, TDS, SLDS> Tr;
+  typedef typename Tr::Vertex_handle Vertex_handle;
+  typedef typename Tr::Cell Cell;
+  if(tr.dimension() != 3) throw LCT::Invalid_input_error("lct_optimize_mesh_3: the triangulation is not 3-dimensional");
+  std::map<Vertex_handle, int> id;
+  LCT::Tetrahedral_mesh_3 mesh;
+  LCT::internal::Cell_subdomains<Cell> subdomains;
+  for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c) {
+    if(!subdomains.in_domain(*c)) continue;
+    std::array<int, 4> t;
+    for(int k = 0; k < 4; ++k) {
+      const Vertex_handle v = c->vertex(k);
+      auto it = id.find(v);
+      if(it == id.end()) {
+        const auto& p = tr.point(v);
+        mesh.points.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+        it = id.emplace(v, int(mesh.points.size()) - 1).first;
+      }
+      t[k] = it->second;
+    }
+    mesh.tetrahedra.push_back(t);
+    mesh.subdomains.push_back(subdomains.key(*c));
+  }
+  if(mesh.tetrahedra.empty()) throw LCT::Invalid_input_error("lct_optimize_mesh_3: the triangulation has no cell in the domain");
+  const Mesh_optimization_return_code rc = LCT::optimize_tetrahedral_mesh(mesh, metric, np, stats);
+  std::vector<Vertex_handle> vh;
+  LCT::internal::rebuild_triangulation_3(tr, mesh.points, mesh.tetrahedra, vh);
+  if(LCT::internal::has_subdomain_index<Cell>::value) {
+    for(auto c = tr.all_cells_begin(); c != tr.all_cells_end(); ++c) subdomains.set(*c, 0);
+    std::map<std::array<Vertex_handle, 4>, int> sub;
+    for(std::size_t t = 0; t < mesh.tetrahedra.size(); ++t) {
+      std::array<Vertex_handle, 4> k;
+      for(int j = 0; j < 4; ++j) k[j] = vh[mesh.tetrahedra[t][j]];
+      std::sort(k.begin(), k.end());
+      sub[k] = mesh.subdomains[t];
+    }
+    for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c) {
+      std::array<Vertex_handle, 4> k = {{c->vertex(0), c->vertex(1), c->vertex(2), c->vertex(3)}};
+      std::sort(k.begin(), k.end());
+      subdomains.set(*c, sub.at(k));
+    }
+  }
+  if constexpr(LCT::internal::has_set_dimension<typename Tr::Vertex>::value)
+    for(std::size_t i = 0; i < vh.size(); ++i) vh[i]->set_dimension(mesh.dimensions[i]);
   return rc;
 }
 

@@ -123,3 +123,165 @@ TEST(LctOptimizeMesh3_, AfterMakeMesh3TheComplexStaysValidAndImproves)
     else EXPECT_GT(d, 0.);
   }
 }
+
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/tetrahedral_remeshing.h>
+#include <random>
+
+namespace {
+// positively oriented finite cells, boundary vertices on the unit cube, every vertex in it;
+// returns the metric quality of the finite cells
+template <typename Tr, typename Metric>
+CGAL::LCT::Quality_report_3 check_cube_triangulation(const Tr& tr, const Metric& metric, std::size_t& boundary_vertices)
+{
+  EXPECT_EQ(tr.dimension(), 3);
+  EXPECT_TRUE(tr.tds().is_valid());
+  std::map<typename Tr::Vertex_handle, int> id;
+  std::vector<Eigen::Vector3d> pts;
+  std::vector<std::array<int, 4>> tets;
+  for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c) {
+    std::array<int, 4> t;
+    for(int k = 0; k < 4; ++k) {
+      const auto v = c->vertex(k);
+      if(!id.count(v)) {
+        id[v] = int(pts.size());
+        const auto& p = tr.point(v);
+        pts.emplace_back(p.x(), p.y(), p.z());
+      }
+      t[k] = id[v];
+    }
+    EXPECT_GT(CGAL::LCT::internal::signed_volume<3>({{pts[t[0]], pts[t[1]], pts[t[2]], pts[t[3]]}}), 0.) << "a cell not positively oriented";
+    tets.push_back(t);
+  }
+  std::set<typename Tr::Vertex_handle> on_boundary;
+  for(auto c = tr.all_cells_begin(); c != tr.all_cells_end(); ++c)
+    if(tr.is_infinite(c))
+      for(int k = 0; k < 4; ++k) if(!tr.is_infinite(c->vertex(k))) on_boundary.insert(c->vertex(k));
+  boundary_vertices = on_boundary.size();
+  for(const auto& kv : id) {
+    const Eigen::Vector3d& x = pts[kv.second];
+    double d = 1.;
+    for(int k = 0; k < 3; ++k) {
+      EXPECT_GE(x[k], -1e-12);
+      EXPECT_LE(x[k], 1 + 1e-12);
+      d = std::min(d, std::min(std::abs(x[k]), std::abs(1 - x[k])));
+    }
+    if(on_boundary.count(kv.first)) EXPECT_LE(d, 1e-9 * std::sqrt(3.)) << "boundary vertex off the cube";
+  }
+  double vol = 0.;
+  for(const auto& t : tets) vol += CGAL::LCT::internal::signed_volume<3>({{pts[t[0]], pts[t[1]], pts[t[2]], pts[t[3]]}});
+  EXPECT_NEAR(vol, 1., 1e-9);
+  return CGAL::LCT::compute_quality_report_3(pts, tets, metric);
+}
+} // namespace
+
+TEST(LctOptimizeMesh3_, OnADelaunayTriangulation3)
+{
+  typedef CGAL::Delaunay_triangulation_3<K> DT;
+  DT dt;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> U(0., 1.);
+  for(int i = 0; i < 8; ++i) dt.insert(K::Point_3(i & 1, (i >> 1) & 1, (i >> 2) & 1));
+  for(int i = 0; i < 300; ++i) dt.insert(K::Point_3(U(rng), U(rng), U(rng)));
+  const CGAL::LCT::Uniform_metric_field<3> metric(Eigen::Vector3d(400., 100., 100.).asDiagonal().toDenseMatrix());
+  std::size_t nb0 = 0, nb1 = 0;
+  const auto q0 = check_cube_triangulation(dt, metric, nb0);
+  CGAL::LCT::Volume_statistics stats;
+  const auto rc = CGAL::lct_optimize_mesh_3(dt, metric, CGAL::LCT::parameters::maximum_running_time(60.), &stats);
+  EXPECT_NE(rc, CGAL::MESH_OPTIMIZATION_UNKNOWN_ERROR);
+  const auto q1 = check_cube_triangulation(dt, metric, nb1);
+  std::printf("Delaunay_triangulation_3: %zu v (%zu on the hull), dihedral min/avg %.2f/%.2f, slivers %zu; after: %zu v (%zu), %.2f/%.2f, slivers %zu\n",
+              q0.vertices, nb0, q0.theta.min, q0.theta.avg, q0.slivers, q1.vertices, nb1, q1.theta.min, q1.theta.avg, q1.slivers);
+  EXPECT_EQ(q1.inverted, 0u);
+  EXPECT_GT(q1.theta.min, std::max(q0.theta.min, 15.));
+  EXPECT_GT(q1.theta.avg, q0.theta.avg);
+  EXPECT_EQ(q1.slivers, 0u);
+  EXPECT_GT(nb1, 8u);
+  // pure relaxation keeps the vertex count
+  const std::size_t nv = dt.number_of_vertices();
+  CGAL::lct_optimize_mesh_3(dt, metric, CGAL::LCT::parameters::relaxation_only(true).number_of_iterations(2));
+  EXPECT_EQ(dt.number_of_vertices(), nv);
+  check_cube_triangulation(dt, metric, nb1);
+  // a flat triangulation is an error, not a crash
+  DT flat;
+  for(int i = 0; i < 10; ++i) flat.insert(K::Point_3(U(rng), U(rng), 0.));
+  EXPECT_THROW(CGAL::lct_optimize_mesh_3(flat, metric), CGAL::LCT::Invalid_input_error);
+}
+
+TEST(LctOptimizeMesh3_, OnConvertToTriangulation3KeepsSubdomainsAndDropsOutsideCells)
+{
+  std::vector<Eigen::Vector3d> bp;
+  std::vector<std::array<int, 3>> bf;
+  CGAL::LCT::box_surface(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 1, 1), 1, bp, bf);
+  Polyhedron poly;
+  std::vector<Polyhedron::Vertex_index> vi;
+  for(const auto& p : bp) vi.push_back(poly.add_vertex(K::Point_3(p[0], p[1], p[2])));
+  for(const auto& f : bf) poly.add_face(vi[f[0]], vi[f[1]], vi[f[2]]);
+  Domain domain(poly);
+  domain.detect_features();
+  Criteria criteria(CGAL::parameters::edge_size = 0.25, CGAL::parameters::facet_size = 0.25,
+                    CGAL::parameters::facet_distance = 0.01, CGAL::parameters::cell_size = 0.25,
+                    CGAL::parameters::cell_radius_edge_ratio = 3);
+  C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, CGAL::parameters::no_perturb(), CGAL::parameters::no_exude());
+  auto tr = CGAL::convert_to_triangulation_3(std::move(c3t3));
+  std::size_t outside = 0, inside = 0;
+  for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c) (c->subdomain_index() == 0 ? outside : inside)++;
+  ASSERT_GT(inside, 0u);
+  const CGAL::LCT::Uniform_metric_field<3> metric(Eigen::Vector3d(100., 25., 25.).asDiagonal().toDenseMatrix());
+  CGAL::lct_optimize_mesh_3(tr, metric, CGAL::LCT::parameters::maximum_running_time(60.));
+  std::size_t nb = 0;
+  const auto q = check_cube_triangulation(tr, metric, nb);
+  std::printf("convert_to_triangulation_3: %zu inside and %zu outside cells; after: %zu v, dihedral min/avg %.2f/%.2f, slivers %zu\n",
+              inside, outside, q.vertices, q.theta.min, q.theta.avg, q.slivers);
+  EXPECT_EQ(q.slivers, 0u);
+  std::size_t dims[4] = {0, 0, 0, 0};
+  for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c) EXPECT_EQ(c->subdomain_index(), 1);
+  for(auto v = tr.finite_vertices_begin(); v != tr.finite_vertices_end(); ++v) {
+    ASSERT_GE(v->in_dimension(), 0);
+    ASSERT_LE(v->in_dimension(), 3);
+    dims[v->in_dimension()]++;
+  }
+  EXPECT_EQ(dims[0], 8u); // the cube's corners
+  EXPECT_GT(dims[1], 12u);
+  EXPECT_EQ(dims[0] + dims[1] + dims[2], nb);
+  // cells of index 0 are outside: they are dropped, the others optimised as a (ragged) domain
+  {
+    C3t3 c2 = CGAL::make_mesh_3<C3t3>(domain, criteria, CGAL::parameters::no_perturb(), CGAL::parameters::no_exude());
+    auto t2 = CGAL::convert_to_triangulation_3(std::move(c2));
+    double inside_volume = 0.;
+    std::size_t dropped = 0;
+    for(auto c = t2.finite_cells_begin(); c != t2.finite_cells_end(); ++c) {
+      Eigen::Vector3d P[4];
+      for(int k = 0; k < 4; ++k) { const auto& p = t2.point(c, k); P[k] = Eigen::Vector3d(p.x(), p.y(), p.z()); }
+      if((P[0] + P[1] + P[2] + P[3])[0] / 4 > 0.6) { c->set_subdomain_index(0); ++dropped; continue; }
+      inside_volume += CGAL::LCT::internal::signed_volume<3>({{P[0], P[1], P[2], P[3]}});
+    }
+    ASSERT_GT(dropped, 10u);
+    CGAL::lct_optimize_mesh_3(t2, metric, CGAL::LCT::parameters::maximum_running_time(60.));
+    double volume = 0.;
+    for(auto c = t2.finite_cells_begin(); c != t2.finite_cells_end(); ++c) {
+      EXPECT_EQ(c->subdomain_index(), 1);
+      Eigen::Vector3d P[4];
+      for(int k = 0; k < 4; ++k) { const auto& p = t2.point(c, k); P[k] = Eigen::Vector3d(p.x(), p.y(), p.z()); }
+      const double v = CGAL::LCT::internal::signed_volume<3>({{P[0], P[1], P[2], P[3]}});
+      EXPECT_GT(v, 0.);
+      volume += v;
+    }
+    EXPECT_TRUE(t2.tds().is_valid());
+    EXPECT_NEAR(volume, inside_volume, 0.02 * inside_volume); // the boundary moves within the tolerance
+  }
+  // two subdomains sharing a face: refused with a message
+  CGAL::LCT::Tetrahedral_mesh_3 two;
+  two.points = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, 1),
+                Eigen::Vector3d(1, 1, 1)};
+  two.tetrahedra = {{{0, 1, 2, 3}}, {{1, 2, 3, 4}}};
+  for(auto& t : two.tetrahedra)
+    if(CGAL::LCT::internal::signed_volume<3>({{two.points[t[0]], two.points[t[1]], two.points[t[2]], two.points[t[3]]}}) < 0) std::swap(t[2], t[3]);
+  two.subdomains = {1, 2};
+  try {
+    CGAL::LCT::optimize_tetrahedral_mesh(two, metric);
+    ADD_FAILURE() << "an internal interface accepted";
+  } catch(const CGAL::LCT::Invalid_input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("internal interfaces"), std::string::npos) << e.what();
+  }
+}

@@ -99,6 +99,22 @@ inline Tet_mesh_3 tet_mesh_from_tetrahedra(const std::vector<Vec<3>>& pts, const
                                            Volume_boundary_3& b)
 {
   validate_tetrahedra(pts, tets);
+  if(!tet_subdomain.empty()) {
+    if(tet_subdomain.size() != tets.size())
+      throw Invalid_input_error(std::to_string(tet_subdomain.size()) + " subdomain indices for " + std::to_string(tets.size()) +
+                                " tetrahedra");
+    // the flips and collapses would move an interface between subdomains: refuse, do not smear it
+    std::unordered_map<Tet_face_key, int, Tet_face_hash> first;
+    for(int t = 0; t < int(tets.size()); ++t)
+      for(int k = 0; k < 4; ++k) {
+        const auto r = first.emplace(Tet_face_key(tets[t][(k + 1) % 4], tets[t][(k + 2) % 4], tets[t][(k + 3) % 4]), t);
+        if(!r.second && tet_subdomain[r.first->second] != tet_subdomain[t])
+          throw Invalid_input_error("tetrahedra " + std::to_string(r.first->second + 1) + " and " + std::to_string(t + 1) +
+                                    " of subdomains " + std::to_string(tet_subdomain[r.first->second]) + " and " +
+                                    std::to_string(tet_subdomain[t]) +
+                                    " share a face: meshes with internal interfaces between subdomains are not supported yet");
+      }
+  }
   const auto faces = boundary_faces_of(pts, tets);
   std::vector<int> compact(pts.size(), -1), bmap;
   std::vector<Vec<3>> bp;
