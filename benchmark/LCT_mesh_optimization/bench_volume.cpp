@@ -1,16 +1,35 @@
 // bench_volume: time and metric-space quality of the volume pipeline on the paper's Figs. 14, 15
-// and 16, next to TetGen's quality mesher (-pq, isotropic: it does not know the metric) at about
-// the same vertex count, in the same run. Figures only; never a pass/fail test.
+// and 16, in the same run as its peers at about the same vertex count:
+//  - TetGen's quality mesher (-pq1.414a, isotropic: it does not know the metric);
+//  - CGAL's chain: make_mesh_3 with the metric's isotropic size det(M)^(-1/6) (edges, facets,
+//    cells), then odt_optimize_mesh_3, perturb_mesh_3, exude_mesh_3;
+//  - CGAL's tetrahedral_isotropic_remeshing of the make_mesh_3 result with the same size;
+//  - the paper's "MMG3D-LCT" experiment (MMG3D is not in Debian): LCT relaxation with the vertex
+//    count kept (relaxation_only) of TetGen's and of CGAL's chain meshes.
+// Figures only; never a pass/fail test.
 //
-//   bench_volume [--case fig14|fig15|fig16] [--no-peers] [--data-dir DIR]
+//   bench_volume [--case fig14|fig15|fig16] [--no-peers] [--data-dir DIR] [--dump DIR]
+// (--dump: the peers' meshes as DIR/<case>_tetgen.mesh, DIR/<case>_cgal_chain.mesh, to relax them
+// with lct_mesh_3 --initial ... --no-refine)
 
 #include <CGAL/LCT/mesh_volume_3.h>
 #include <CGAL/LCT/Paper_metric_fields_3.h>
 #include <CGAL/LCT/Quality_report_3.h>
 #include <CGAL/LCT/IO/Surface_mesh_input.h>
+#include <CGAL/LCT/IO/Medit.h>
+#include <CGAL/lct_optimize_mesh_3.h> // tetrahedral_mesh_of
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Real_timer.h>
+#include <CGAL/Mesh_triangulation_3.h>
+#include <CGAL/Mesh_complex_3_in_triangulation_3.h>
+#include <CGAL/Mesh_criteria_3.h>
+#include <CGAL/Polyhedral_mesh_domain_with_features_3.h>
+#include <CGAL/make_mesh_3.h>
+#include <CGAL/refine_mesh_3.h>
+#include <CGAL/tetrahedral_remeshing.h>
+#include <boost/functional/hash.hpp>
+#include <unordered_set>
 
 #include "bench_format.h"
 
@@ -19,6 +38,13 @@
 #include <vector>
 
 typedef Eigen::Vector3d P3;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Polyhedron;
+typedef CGAL::Polyhedral_mesh_domain_with_features_3<K, Polyhedron> Domain;
+typedef CGAL::Mesh_triangulation_3<Domain, CGAL::Default, CGAL::Sequential_tag>::type Mesh_tr;
+typedef CGAL::Mesh_complex_3_in_triangulation_3<Mesh_tr, Domain::Corner_index, Domain::Curve_index> C3t3;
+typedef CGAL::Mesh_criteria_3<Mesh_tr> Criteria;
+typedef CGAL::Triangulation_3<Mesh_tr::Geom_traits, Mesh_tr::Triangulation_data_structure> Remeshing_tr;
 
 namespace {
 
@@ -57,18 +83,68 @@ void read_surface(const std::string& file, std::vector<P3>& pts, std::vector<std
   }
 }
 
+// the isotropic size with the metric's vertex density: c det(M)^(-1/6) (c = 1: unit metric edges)
+struct Metric_size
+{
+  typedef K::FT FT;
+  const CGAL::LCT::paper::Any_metric_field_3* metric;
+  double c;
+  double operator()(const P3& p) const { return c * std::pow(metric->metric(p).determinant(), -1. / 6.); }
+  FT operator()(const K::Point_3& p, int, const Domain::Index&) const { return (*this)(P3(p.x(), p.y(), p.z())); }
+};
+
+Row row_of(const std::string& name, const CGAL::LCT::Tetrahedral_mesh_3& m, const CGAL::LCT::paper::Any_metric_field_3& metric,
+           double seconds)
+{
+  Row r;
+  r.name = name;
+  r.q = CGAL::LCT::compute_quality_report_3(m.points, m.tetrahedra, metric);
+  r.vertices = r.q.vertices;
+  r.tets = r.q.tetrahedra;
+  r.seconds = seconds;
+  return r;
+}
+
+void print_ratios(const std::string& peer, const Row& lct, const Row& p)
+{
+  std::cout << "    ratios LCT/" << peer << ": time " << fmt(lct.seconds / std::max(1e-9, p.seconds), 2) << ", min dihedral "
+            << fmt(lct.q.theta.min / std::max(1e-9, p.q.theta.min), 2) << ", avg dihedral " << fmt(lct.q.theta.avg / p.q.theta.avg, 2)
+            << ", rho avg " << fmt(lct.q.rho.avg / p.q.rho.avg, 2) << ", slivers " << lct.q.slivers << " vs " << p.q.slivers << "\n";
+}
+
+void write_mesh(const std::string& file, const CGAL::LCT::Tetrahedral_mesh_3& m)
+{
+  CGAL::LCT::IO::Medit_mesh mm;
+  mm.dimension = 3;
+  for(const auto& p : m.points) mm.vertices.push_back({{p[0], p[1], p[2]}});
+  mm.vertex_refs.assign(m.points.size(), 0);
+  mm.tetrahedra = m.tetrahedra;
+  mm.tetrahedron_refs.assign(m.tetrahedra.size(), 1);
+  CGAL::LCT::IO::write_medit_mesh(file, mm);
+}
+
+// LCT relaxation of someone else's mesh, vertex count kept (the paper's "MMG3D-LCT")
+void relax_row(const std::string& name, CGAL::LCT::Tetrahedral_mesh_3 m, const CGAL::LCT::paper::Any_metric_field_3& metric)
+{
+  CGAL::Real_timer t;
+  t.start();
+  CGAL::LCT::optimize_tetrahedral_mesh(m, metric, CGAL::LCT::parameters::relaxation_only(true));
+  print(row_of(name, m, metric, t.time()));
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
-  std::string only, data = LCT_SHARED_DATA_DIR;
+  std::string only, data = LCT_SHARED_DATA_DIR, dump;
   bool peers = true;
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if(a == "--case" && i + 1 < argc) only = argv[++i];
     else if(a == "--no-peers") peers = false;
     else if(a == "--data-dir" && i + 1 < argc) data = argv[++i];
-    else { std::cerr << "usage: bench_volume [--case fig14|fig15|fig16] [--no-peers] [--data-dir DIR]\n"; return 2; }
+    else if(a == "--dump" && i + 1 < argc) dump = argv[++i];
+    else { std::cerr << "usage: bench_volume [--case fig14|fig15|fig16] [--no-peers] [--data-dir DIR] [--dump DIR]\n"; return 2; }
   }
   try {
     for(const std::string name : {"fig14", "fig15", "fig16"}) {
@@ -99,10 +175,11 @@ int main(int argc, char** argv)
       double vol = 0.;
       for(const auto& f : faces) vol += pts[f[0]].dot(pts[f[1]].cross(pts[f[2]])) / 6.;
       Row tg;
+      CGAL::LCT::Tetrahedral_mesh_3 tetgen_mesh;
       double a = vol / (5.5 * double(lct.vertices));
-      for(int attempt = 0; attempt < 3; ++attempt) {
-        std::vector<P3> tp;
-        std::vector<std::array<int, 4>> tt;
+      for(int attempt = 0; attempt < 4; ++attempt) {
+        std::vector<P3>& tp = tetgen_mesh.points;
+        std::vector<std::array<int, 4>>& tt = tetgen_mesh.tetrahedra;
         CGAL::Real_timer tt_timer;
         tt_timer.start();
         CGAL::LCT::internal::tetgen_tetrahedralize_surface(pts, faces, tp, tt, "q1.414a" + std::to_string(a));
@@ -116,10 +193,70 @@ int main(int argc, char** argv)
       }
       tg.name = "TetGen -pq1.414a (isotropic, same vertex count)";
       print(tg);
-      std::cout << "    ratios LCT/TetGen: time " << fmt(lct.seconds / tg.seconds, 1) << ", min dihedral "
-                << fmt(lct.q.theta.min / std::max(1e-9, tg.q.theta.min), 2) << ", avg dihedral "
-                << fmt(lct.q.theta.avg / tg.q.theta.avg, 2) << ", rho avg " << fmt(lct.q.rho.avg / tg.q.rho.avg, 2)
-                << ", slivers " << lct.q.slivers << " vs " << tg.q.slivers << "\n";
+      print_ratios("TetGen", lct, tg);
+
+      // CGAL's chain with the metric's isotropic size, c chosen for about our vertex count
+      Polyhedron poly;
+      std::vector<Polyhedron::Vertex_index> vi;
+      for(const auto& p : pts) vi.push_back(poly.add_vertex(K::Point_3(p[0], p[1], p[2])));
+      for(const auto& f : faces) poly.add_face(vi[f[0]], vi[f[1]], vi[f[2]]);
+      Domain domain(poly);
+      domain.detect_features();
+      Metric_size size{&metric, 1.};
+      const double diag = (P3(metric.hi[0], metric.hi[1], metric.hi[2]) - P3(metric.lo[0], metric.lo[1], metric.lo[2])).norm();
+      C3t3 c3t3;
+      double mesh_seconds = 0.;
+      for(int attempt = 0; attempt < 4; ++attempt) {
+        Criteria criteria(CGAL::parameters::edge_size = size, CGAL::parameters::facet_angle = 25, CGAL::parameters::facet_size = size,
+                          CGAL::parameters::facet_distance = 2e-3 * diag, CGAL::parameters::cell_radius_edge_ratio = 3,
+                          CGAL::parameters::cell_size = size);
+        CGAL::Real_timer mt;
+        mt.start();
+        c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, CGAL::parameters::no_perturb(), CGAL::parameters::no_exude());
+        mesh_seconds = mt.time();
+        const double ratio = double(c3t3.triangulation().number_of_vertices()) / double(lct.vertices);
+        if(std::abs(ratio - 1.) < 0.1) break;
+        size.c *= std::cbrt(ratio);
+      }
+      const Row mm = row_of("CGAL make_mesh_3 (size " + fmt(size.c, 2) + " det(M)^(-1/6), no optimiser)",
+                            CGAL::LCT::tetrahedral_mesh_of(c3t3), metric, mesh_seconds);
+      print(mm);
+      // tetrahedral_isotropic_remeshing of that mesh (its 1D features constrained), same size
+      {
+        typedef std::pair<Remeshing_tr::Vertex_handle, Remeshing_tr::Vertex_handle> Edge_vv;
+        C3t3 copy = c3t3;
+        std::unordered_set<Edge_vv, boost::hash<Edge_vv>> constraints;
+        Remeshing_tr tr = CGAL::convert_to_triangulation_3(std::move(copy));
+        for(auto e = tr.finite_edges_begin(); e != tr.finite_edges_end(); ++e) {
+          const auto u = e->first->vertex(e->second), v = e->first->vertex(e->third);
+          if(u->in_dimension() <= 1 && v->in_dimension() <= 1) constraints.insert(u < v ? Edge_vv(u, v) : Edge_vv(v, u));
+        }
+        CGAL::Real_timer rt;
+        rt.start();
+        CGAL::tetrahedral_isotropic_remeshing(tr, [&](const Remeshing_tr::Point& p) { return size(P3(p.x(), p.y(), p.z())); },
+                                              CGAL::parameters::number_of_iterations(3).edge_is_constrained_map(
+                                                CGAL::make_boolean_property_map(constraints)));
+        const Row tr_row = row_of("CGAL tetrahedral_isotropic_remeshing (3 iterations, same size)", CGAL::LCT::tetrahedral_mesh_of(tr),
+                                  metric, mesh_seconds + rt.time());
+        print(tr_row);
+        print_ratios("tetrahedral_remeshing", lct, tr_row);
+      }
+      CGAL::Real_timer ot;
+      ot.start();
+      CGAL::odt_optimize_mesh_3(c3t3, domain, CGAL::parameters::time_limit = 30);
+      CGAL::perturb_mesh_3(c3t3, domain, CGAL::parameters::time_limit = 30);
+      CGAL::exude_mesh_3(c3t3, CGAL::parameters::time_limit = 30);
+      const CGAL::LCT::Tetrahedral_mesh_3 chain_mesh = CGAL::LCT::tetrahedral_mesh_of(c3t3);
+      const Row chain = row_of("CGAL make_mesh_3 + odt + perturb + exude", chain_mesh, metric, mesh_seconds + ot.time());
+      print(chain);
+      print_ratios("CGAL chain", lct, chain);
+      if(!dump.empty()) {
+        write_mesh(dump + "/" + name + "_tetgen.mesh", tetgen_mesh);
+        write_mesh(dump + "/" + name + "_cgal_chain.mesh", chain_mesh);
+      }
+      // the "MMG3D-LCT" experiment on the two peers' meshes
+      relax_row("TetGen mesh + LCT relaxation (vertex count kept)", tetgen_mesh, metric);
+      relax_row("CGAL chain mesh + LCT relaxation (vertex count kept)", chain_mesh, metric);
     }
   } catch(const std::exception& e) {
     std::cerr << "bench_volume: " << e.what() << "\n";

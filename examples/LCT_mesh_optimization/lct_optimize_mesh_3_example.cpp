@@ -25,24 +25,8 @@ typedef CGAL::Mesh_criteria_3<Tr> Criteria;
 
 static CGAL::LCT::Quality_report_3 report(const C3t3& c3t3, const CGAL::LCT::paper::Any_metric_field_3& metric)
 {
-  std::map<Tr::Vertex_handle, int> id;
-  std::vector<Eigen::Vector3d> pts;
-  std::vector<std::array<int, 4>> tets;
-  for(auto c = c3t3.cells_in_complex_begin(); c != c3t3.cells_in_complex_end(); ++c) {
-    std::array<int, 4> t;
-    for(int k = 0; k < 4; ++k) {
-      const auto v = c->vertex(k);
-      if(!id.count(v)) {
-        id[v] = int(pts.size());
-        const auto& p = c3t3.triangulation().point(v);
-        pts.emplace_back(p.x(), p.y(), p.z());
-      }
-      t[k] = id[v];
-    }
-    if(CGAL::LCT::internal::signed_volume<3>({{pts[t[0]], pts[t[1]], pts[t[2]], pts[t[3]]}}) < 0) std::swap(t[2], t[3]);
-    tets.push_back(t);
-  }
-  return CGAL::LCT::compute_quality_report_3(pts, tets, metric);
+  const CGAL::LCT::Tetrahedral_mesh_3 m = CGAL::LCT::tetrahedral_mesh_of(c3t3); // the cells in the complex
+  return CGAL::LCT::compute_quality_report_3(m.points, m.tetrahedra, metric);
 }
 
 int main()

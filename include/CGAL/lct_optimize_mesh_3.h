@@ -173,6 +173,31 @@ struct Cell_subdomains<Cell, true>
   void set(Cell& c, int key) const { c.set_subdomain_index(key == 0 ? Subdomain_index() : index.at(std::size_t(key - 1))); }
 };
 
+/// the domain cells of a triangulation (see Cell_subdomains) as arrays, positively oriented
+template <typename Tr, typename Subdomains>
+void domain_cells_to_arrays(const Tr& tr, Subdomains& subdomains, Tetrahedral_mesh_3& mesh)
+{
+  std::map<typename Tr::Vertex_handle, int> id;
+  mesh = Tetrahedral_mesh_3();
+  for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c) {
+    if(!subdomains.in_domain(*c)) continue;
+    std::array<int, 4> t;
+    for(int k = 0; k < 4; ++k) {
+      const auto v = c->vertex(k);
+      auto it = id.find(v);
+      if(it == id.end()) {
+        const auto& p = tr.point(v);
+        mesh.points.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+        it = id.emplace(v, int(mesh.points.size()) - 1).first;
+      }
+      t[k] = it->second;
+    }
+    if(signed_volume<3>({{mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]]}}) < 0) std::swap(t[2], t[3]);
+    mesh.tetrahedra.push_back(t);
+    mesh.subdomains.push_back(subdomains.key(*c));
+  }
+}
+
 /// Replaces the cells of `tr` by the tetrahedra `tets` (positively oriented) on the vertices
 /// `pts`; the infinite cells close the boundary, as CGAL::build_triangulation() does, for any
 /// triangulation (no Mesh_3 cell base needed). `vh[i]` is the handle of `pts[i]`.
@@ -266,6 +291,36 @@ Mesh_optimization_return_code optimize_tetrahedral_mesh(Tetrahedral_mesh_3& mesh
   const Mesh_optimization_return_code rc = internal::optimize_tet_mesh(m, b, metric, o, to, target, stats);
   internal::export_tet_mesh(m, mesh);
   return rc;
+}
+
+/*!
+  \ingroup PkgLCTRef
+  The cells in a `Mesh_complex_3_in_triangulation_3` as arrays (positively oriented, subdomains
+  numbered 1, 2, ... in order of appearance): for instance to compute a quality report with
+  `compute_quality_report_3()` or to write a file.
+*/
+template <typename C3T3>
+std::enable_if_t<internal::is_c3t3<C3T3>::value, Tetrahedral_mesh_3> tetrahedral_mesh_of(const C3T3& c3t3)
+{
+  // a cell is in the complex when its subdomain index is not the default one
+  internal::Cell_subdomains<typename C3T3::Triangulation::Cell> cells;
+  Tetrahedral_mesh_3 mesh;
+  internal::domain_cells_to_arrays(c3t3.triangulation(), cells, mesh);
+  return mesh;
+}
+
+/*!
+  \ingroup PkgLCTRef
+  The domain cells of a `Triangulation_3` as arrays: every finite cell, or the cells of non-zero
+  subdomain index when the cell base has one (as `lct_optimize_mesh_3()` on a triangulation).
+*/
+template <typename GT, typename TDS, typename SLDS>
+Tetrahedral_mesh_3 tetrahedral_mesh_of(const Triangulation_3<GT, TDS, SLDS>& tr)
+{
+  internal::Cell_subdomains<typename Triangulation_3<GT, TDS, SLDS>::Cell> cells;
+  Tetrahedral_mesh_3 mesh;
+  internal::domain_cells_to_arrays(tr, cells, mesh);
+  return mesh;
 }
 
 } // namespace LCT
@@ -525,25 +580,9 @@ Mesh_optimization_return_code lct_optimize_mesh_3(Triangulation_3<GT, TDS, SLDS>
   typedef typename Tr::Vertex_handle Vertex_handle;
   typedef typename Tr::Cell Cell;
   if(tr.dimension() != 3) throw LCT::Invalid_input_error("lct_optimize_mesh_3: the triangulation is not 3-dimensional");
-  std::map<Vertex_handle, int> id;
   LCT::Tetrahedral_mesh_3 mesh;
   LCT::internal::Cell_subdomains<Cell> subdomains;
-  for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c) {
-    if(!subdomains.in_domain(*c)) continue;
-    std::array<int, 4> t;
-    for(int k = 0; k < 4; ++k) {
-      const Vertex_handle v = c->vertex(k);
-      auto it = id.find(v);
-      if(it == id.end()) {
-        const auto& p = tr.point(v);
-        mesh.points.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-        it = id.emplace(v, int(mesh.points.size()) - 1).first;
-      }
-      t[k] = it->second;
-    }
-    mesh.tetrahedra.push_back(t);
-    mesh.subdomains.push_back(subdomains.key(*c));
-  }
+  LCT::internal::domain_cells_to_arrays(tr, subdomains, mesh);
   if(mesh.tetrahedra.empty()) throw LCT::Invalid_input_error("lct_optimize_mesh_3: the triangulation has no cell in the domain");
   const Mesh_optimization_return_code rc = LCT::optimize_tetrahedral_mesh(mesh, metric, np, stats);
   std::vector<Vertex_handle> vh;

@@ -25,20 +25,10 @@ typedef CGAL::Mesh_criteria_3<Tr> Criteria;
 
 void arrays(const C3t3& c3t3, std::vector<Eigen::Vector3d>& pts, std::vector<std::array<int, 4>>& tets)
 {
-  std::map<Tr::Vertex_handle, int> id;
-  for(auto c = c3t3.cells_in_complex_begin(); c != c3t3.cells_in_complex_end(); ++c) {
-    std::array<int, 4> t;
-    for(int k = 0; k < 4; ++k) {
-      const auto v = c->vertex(k);
-      if(!id.count(v)) {
-        id[v] = int(pts.size());
-        const auto& p = c3t3.triangulation().point(v);
-        pts.emplace_back(p.x(), p.y(), p.z());
-      }
-      t[k] = id[v];
-    }
-    tets.push_back(t);
-  }
+  const CGAL::LCT::Tetrahedral_mesh_3 m = CGAL::LCT::tetrahedral_mesh_of(c3t3);
+  EXPECT_EQ(m.tetrahedra.size(), c3t3.number_of_cells_in_complex());
+  pts = m.points;
+  tets = m.tetrahedra;
 }
 } // namespace
 
@@ -61,8 +51,6 @@ TEST(LctOptimizeMesh3_, AfterMakeMesh3TheComplexStaysValidAndImproves)
   std::vector<Eigen::Vector3d> p0, p1;
   std::vector<std::array<int, 4>> t0, t1;
   arrays(c3t3, p0, t0);
-  for(auto& t : t0)
-    if(CGAL::LCT::internal::signed_volume<3>({{p0[t[0]], p0[t[1]], p0[t[2]], p0[t[3]]}}) < 0) std::swap(t[2], t[3]);
   const auto q0 = CGAL::LCT::compute_quality_report_3(p0, t0, metric);
   const std::size_t corners0 = c3t3.number_of_vertices_in_complex(), edges0 = c3t3.number_of_edges_in_complex();
   ASSERT_EQ(corners0, 8u);
@@ -89,7 +77,7 @@ TEST(LctOptimizeMesh3_, AfterMakeMesh3TheComplexStaysValidAndImproves)
     ++nb;
     EXPECT_NE(c3t3.is_in_complex(f->first), c3t3.is_in_complex(f->first->neighbor(f->second)));
   }
-  EXPECT_EQ(nb, CGAL::LCT::internal::boundary_faces_of(p1, [&] { auto t = t1; for(auto& x : t) if(CGAL::LCT::internal::signed_volume<3>({{p1[x[0]], p1[x[1]], p1[x[2]], p1[x[3]]}}) < 0) std::swap(x[2], x[3]); return t; }()).size());
+  EXPECT_EQ(nb, CGAL::LCT::internal::boundary_faces_of(p1, t1).size());
   EXPECT_EQ(c3t3.number_of_vertices_in_complex(), 8u);
   EXPECT_GT(c3t3.number_of_edges_in_complex(), 12u);
   // pure relaxation (the paper's "MMG3D-LCT" mode) on a fresh make_mesh_3 result: vertex count kept
@@ -99,8 +87,6 @@ TEST(LctOptimizeMesh3_, AfterMakeMesh3TheComplexStaysValidAndImproves)
     std::vector<std::array<int, 4>> ta, tb;
     arrays(c2, pa, ta);
     const CGAL::LCT::Uniform_metric_field<3> coarse(Eigen::Vector3d(64., 16., 16.).asDiagonal().toDenseMatrix());
-    for(auto& t : ta)
-      if(CGAL::LCT::internal::signed_volume<3>({{pa[t[0]], pa[t[1]], pa[t[2]], pa[t[3]]}}) < 0) std::swap(t[2], t[3]);
     const auto qa = CGAL::LCT::compute_quality_report_3(pa, ta, coarse);
     CGAL::lct_optimize_mesh_3(c2, domain, coarse, CGAL::LCT::parameters::relaxation_only(true));
     arrays(c2, pb, tb);
