@@ -15,6 +15,7 @@
 #include <iterator>
 #include <map>
 #include <random>
+#include <set>
 #include <sys/wait.h>
 
 namespace {
@@ -559,4 +560,71 @@ TEST(SurfaceRemeshing_, ToolRemeshesFertilitySmallAndRejectsBadFiles)
   EXPECT_EQ(run_surface_tool(""), 2);
   EXPECT_EQ(run_surface_tool("--reference " + data + "fertility_small.off --vertices -5"), 2);
   EXPECT_EQ(run_surface_tool("--reference " + data + "block_foldovers.off"), 2); // self-intersecting
+}
+
+TEST(SurfaceRemeshing_, PatchRemeshingKeepsTheRestAndThePatchBorder)
+{
+  // the cap z > 0.3 of a unit sphere is remeshed, finer; the other faces and
+  // the cap's border stay exactly as they were, the result is one closed 2-manifold on the sphere
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  std::vector<P3> p;
+  Faces f;
+  icosphere(3, 1., p, f);
+  SMesh m = to_surface_mesh(p, f);
+  std::vector<SMesh::Face_index> cap;
+  std::set<std::array<double, 9>> outside; // the untouched faces, by coordinates
+  std::set<std::pair<std::array<double, 3>, std::array<double, 3>>> border;
+  auto xyz = [&](SMesh::Vertex_index v) {
+    const auto& q = m.point(v);
+    return std::array<double, 3>{{q.x(), q.y(), q.z()}};
+  };
+  auto in_cap = [&](SMesh::Face_index fc) {
+    double z = 0.;
+    for(auto v : CGAL::vertices_around_face(m.halfedge(fc), m)) z += m.point(v).z() / 3.;
+    return z > 0.3;
+  };
+  for(auto fc : m.faces()) {
+    if(in_cap(fc)) { cap.push_back(fc); continue; }
+    std::array<double, 9> k;
+    int i = 0;
+    for(auto v : CGAL::vertices_around_face(m.halfedge(fc), m)) for(double c : xyz(v)) k[i++] = c;
+    outside.insert(k);
+  }
+  for(auto fc : cap)
+    for(auto h : CGAL::halfedges_around_face(m.halfedge(fc), m)) {
+      const auto o = m.face(m.opposite(h));
+      if(!in_cap(o)) border.insert({xyz(m.source(h)), xyz(m.target(h))});
+    }
+  ASSERT_GT(cap.size(), 50u);
+  ASSERT_GT(border.size(), 10u);
+  const std::size_t faces0 = m.number_of_faces();
+  // geometric error control off: with a metric coarser than the tolerance allows, the error
+  // splits and the metric collapses do not settle before the iteration cap (see the manual)
+  const Uniform_3 metric{Eigen::Vector3d(400., 100., 400.).asDiagonal().toDenseMatrix()};
+  const auto rc = PMP::anisotropic_remeshing(cap, metric, m, CGAL::LCT::parameters::geometric_tolerance(0.));
+  EXPECT_NE(rc, CGAL::MESH_OPTIMIZATION_UNKNOWN_ERROR);
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(m));
+  EXPECT_TRUE(CGAL::is_closed(m));
+  EXPECT_NE(m.number_of_faces(), faces0) << "the cap was not remeshed";
+  std::size_t kept = 0, on_border = 0;
+  for(auto fc : m.faces()) {
+    std::array<double, 9> k;
+    int i = 0;
+    for(auto v : CGAL::vertices_around_face(m.halfedge(fc), m)) for(double c : xyz(v)) k[i++] = c;
+    kept += outside.count(k);
+  }
+  EXPECT_EQ(kept, outside.size()) << "a face outside the patch changed";
+  for(auto h : m.halfedges()) on_border += border.count({xyz(m.source(h)), xyz(m.target(h))});
+  EXPECT_EQ(on_border, border.size()) << "the patch border changed";
+  // the new vertices are on the (polyhedral) sphere
+  std::vector<P3> q;
+  Faces qf;
+  from_surface_mesh(m, q, qf);
+  for(const auto& x : q) {
+    EXPECT_LE(x.norm(), 1. + 1e-9);
+    EXPECT_GT(x.norm(), 0.98);
+  }
+  // an empty range is an error
+  std::vector<SMesh::Face_index> none;
+  EXPECT_THROW(PMP::anisotropic_remeshing(none, metric, m), CGAL::LCT::Invalid_input_error);
 }

@@ -167,6 +167,13 @@ inline void simplify_surface(std::vector<Vec<3>>& points, std::vector<std::array
   fixed.swap(fx);
 }
 
+template <typename MetricField, typename NP>
+Mesh_optimization_return_code remesh_surface_impl(std::vector<Eigen::Vector3d>& points, std::vector<std::array<int, 3>>& faces,
+                                                  std::vector<std::pair<int, int>>& feature_edges,
+                                                  const std::vector<int>& fixed_vertices, const MetricField& metric,
+                                                  const internal::Reference_surface& reference, const NP& np,
+                                                  internal::Surface_remeshing_statistics* stats, bool freeze_border);
+
 } // namespace internal
 
 /*!
@@ -185,9 +192,24 @@ Mesh_optimization_return_code remesh_surface(std::vector<Eigen::Vector3d>& point
                                              const internal::Reference_surface& reference, const NP& np = CGAL::parameters::default_values(),
                                              internal::Surface_remeshing_statistics* stats = nullptr)
 {
+  return internal::remesh_surface_impl(points, faces, feature_edges, fixed_vertices, metric, reference, np, stats, false);
+}
+
+namespace internal {
+
+/// remesh_surface(); `freeze_border`: the border edges and vertices stay as they are (patch
+/// remeshing, where the patch's border is shared with the faces around it)
+template <typename MetricField, typename NP>
+Mesh_optimization_return_code remesh_surface_impl(std::vector<Eigen::Vector3d>& points, std::vector<std::array<int, 3>>& faces,
+                                                  std::vector<std::pair<int, int>>& feature_edges,
+                                                  const std::vector<int>& fixed_vertices, const MetricField& metric,
+                                                  const internal::Reference_surface& reference, const NP& np,
+                                                  internal::Surface_remeshing_statistics* stats, bool freeze_border)
+{
   using parameters::choose_parameter;
   using parameters::get_parameter;
   internal::Optimizer_options o = internal::options_from_np(np);
+  o.freeze_border = freeze_border;
   o.protect_constraints = choose_parameter(get_parameter(np, CGAL::internal_np::protect_constraints), false);
   const std::size_t target = choose_parameter(get_parameter(np, internal_np::number_of_vertices), std::size_t(0));
   // the geometric error control inserts vertices: with a vertex budget it is off unless asked for
@@ -230,6 +252,7 @@ Mesh_optimization_return_code remesh_surface(std::vector<Eigen::Vector3d>& point
   return rc;
 }
 
+} // namespace internal
 } // namespace LCT
 
 namespace Polygon_mesh_processing {
@@ -240,8 +263,11 @@ namespace Polygon_mesh_processing {
   `isotropic_remeshing()`: the triangles follow `metric` (a `MetricField` for surfaces, e.g.
   `CGAL::LCT::Curvature_metric_field_3`), vertices stay on the reference surface (AABB tree over a
   copy of its triangles), sharp features are kept as chains of edges.
-  `faces` must be all the faces of `pmesh` (patch remeshing is not supported: a smaller range
-  throws `CGAL::LCT::Invalid_input_error`).
+  `faces` may be all the faces of `pmesh` or a patch of them: then only the patch is remeshed and
+  its border (the edges shared with the other faces, and the mesh's border edges in the patch)
+  stays exactly as it is, so that the result conforms with the untouched faces; the vertices are
+  projected onto the patch (or onto `reference_mesh`). Vertex and face property maps other than
+  the points are not kept (the mesh is rebuilt); `edge_is_constrained_map` is updated.
 
   Named parameters (CGAL's and `CGAL::LCT::parameters`):
   - `number_of_iterations` (outer iterations; default automatic), `maximum_running_time`,
@@ -276,18 +302,17 @@ Mesh_optimization_return_code anisotropic_remeshing(const FaceRange& face_range,
   typedef typename GT::vertex_descriptor vd;
   typedef typename GT::edge_descriptor ed;
 
-  if(std::size_t(std::distance(std::begin(face_range), std::end(face_range))) != std::size_t(num_faces(pmesh)))
-    throw LCT::Invalid_input_error("anisotropic_remeshing: the face range must hold every face of the mesh (patch remeshing is not supported)");
+  typedef typename GT::face_descriptor fd;
   if(num_faces(pmesh) == 0) throw LCT::Invalid_input_error("anisotropic_remeshing: empty mesh");
   if(!choose_parameter(get_parameter(np, CGAL::internal_np::do_project), true))
     throw LCT::Invalid_input_error("anisotropic_remeshing: do_project(false) is not supported: vertices always stay on the reference");
   if(!CGAL::is_triangle_mesh(pmesh)) throw LCT::Invalid_input_error("anisotropic_remeshing: not a triangle mesh");
 
-  // arrays
-  std::vector<Eigen::Vector3d> points;
-  std::vector<std::array<int, 3>> faces;
-  LCT::Curvature_metric_field_3::to_arrays(pmesh, points, faces);
-  LCT::internal::validate_surface(points, faces);
+  // arrays of the whole mesh (validated as a whole)
+  std::vector<Eigen::Vector3d> all_points;
+  std::vector<std::array<int, 3>> all_faces;
+  LCT::Curvature_metric_field_3::to_arrays(pmesh, all_points, all_faces);
+  LCT::internal::validate_surface(all_points, all_faces);
   if(CGAL::Polygon_mesh_processing::does_self_intersect(pmesh))
     throw LCT::Invalid_input_error("anisotropic_remeshing: the surface self-intersects");
   std::unordered_map<vd, int> id;
@@ -295,66 +320,146 @@ Mesh_optimization_return_code anisotropic_remeshing(const FaceRange& face_range,
     int k = 0;
     for(vd v : vertices(pmesh)) id[v] = k++;
   }
+  // the selection: the whole mesh, or a patch whose border (edges shared with unselected patch_faces,
+  // and the mesh's own border edges in it) stays as it is
+  std::unordered_map<fd, int> selected;
+  for(fd f : face_range) selected.emplace(f, 0);
+  if(selected.empty()) throw LCT::Invalid_input_error("anisotropic_remeshing: the face range is empty");
+  const bool patch = selected.size() != std::size_t(num_faces(pmesh));
+  std::vector<int> local(all_points.size(), -1), global;
+  std::vector<Eigen::Vector3d> patch_points;
+  std::vector<std::array<int, 3>> patch_faces;
+  std::vector<char> face_selected;
+  {
+    int k = 0;
+    for(fd f : faces(pmesh)) {
+      const bool sel = selected.count(f) > 0;
+      face_selected.push_back(sel ? 1 : 0);
+      if(sel) {
+        std::array<int, 3> t;
+        for(int j = 0; j < 3; ++j) {
+          const int g = all_faces[k][j];
+          if(local[g] < 0) { local[g] = int(patch_points.size()); patch_points.push_back(all_points[g]); global.push_back(g); }
+          t[j] = local[g];
+        }
+        patch_faces.push_back(t);
+      }
+      ++k;
+    }
+  }
+  std::vector<std::pair<int, int>> border; // of the patch, in local indices
+  if(patch)
+    for(fd f : faces(pmesh)) {
+      if(!selected.count(f)) continue;
+      for(auto h : CGAL::halfedges_around_face(halfedge(f, pmesh), pmesh)) {
+        const fd o = face(opposite(h, pmesh), pmesh);
+        if(o == GT::null_face() || !selected.count(o))
+          border.emplace_back(local[id[source(h, pmesh)]], local[id[target(h, pmesh)]]);
+      }
+    }
   // features
   std::vector<std::pair<int, int>> features;
   const bool has_ecm = !is_default_parameter<NP, CGAL::internal_np::edge_is_constrained_t>::value;
   auto ecm = choose_parameter(get_parameter(np, CGAL::internal_np::edge_is_constrained),
                               CGAL::Static_boolean_property_map<ed, false>());
+  std::vector<std::pair<int, int>> kept_features; // global, outside the patch
   if(has_ecm) {
-    for(ed e : edges(pmesh))
-      if(get(ecm, e)) features.emplace_back(id[source(e, pmesh)], id[target(e, pmesh)]);
+    for(ed e : edges(pmesh)) {
+      if(!get(ecm, e)) continue;
+      const int a = id[source(e, pmesh)], b = id[target(e, pmesh)];
+      const auto h = halfedge(e, pmesh);
+      const fd f0 = face(h, pmesh), f1 = face(opposite(h, pmesh), pmesh);
+      const bool touches = (f0 != GT::null_face() && selected.count(f0)) || (f1 != GT::null_face() && selected.count(f1));
+      if(touches) features.emplace_back(local[a], local[b]);
+      else kept_features.emplace_back(a, b);
+    }
   } else {
     const double angle = choose_parameter(get_parameter(np, LCT::internal_np::feature_angle), 60.);
     if(!(angle >= 0 && angle <= 180)) throw LCT::Invalid_input_error("feature_angle must be in [0, 180] degrees");
-    for(const auto& e : LCT::internal::detect_feature_edges(points, faces, angle)) features.push_back(e);
+    for(const auto& e : LCT::internal::detect_feature_edges(patch_points, patch_faces, angle)) features.push_back(e);
   }
+  std::set<LCT::internal::Edge_key> given; // the features before the border is added (global indices)
+  for(const auto& e : features) given.insert(LCT::internal::edge_key(global[e.first], global[e.second]));
+  for(const auto& e : border) features.push_back(e);
   std::vector<int> fixed;
   auto vcm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_is_constrained),
                               CGAL::Static_boolean_property_map<vd, false>());
   for(vd v : vertices(pmesh))
-    if(get(vcm, v)) fixed.push_back(id[v]);
+    if(get(vcm, v) && local[id[v]] >= 0) fixed.push_back(local[id[v]]);
+  std::map<std::array<double, 3>, int> border_vertex; // position -> global index
+  for(const auto& e : border)
+    for(int v : {e.first, e.second}) {
+      fixed.push_back(v);
+      border_vertex[{{patch_points[v][0], patch_points[v][1], patch_points[v][2]}}] = global[v];
+    }
 
-  // the reference: the metric's own (curvature field) or a copy of the input / reference_mesh
+  // the reference: reference_mesh; else the patch (a copy), or the metric's own reference
+  // (curvature field) or a copy of the input
   auto run = [&](const LCT::internal::Reference_surface& ref) {
-    return LCT::remesh_surface(points, faces, features, fixed, metric, ref, np);
+    return LCT::internal::remesh_surface_impl(patch_points, patch_faces, features, fixed, metric, ref, np, nullptr, patch);
   };
   Mesh_optimization_return_code rc;
   const PolygonMesh* refmesh = choose_parameter(get_parameter(np, LCT::internal_np::reference_mesh), static_cast<const PolygonMesh*>(nullptr));
-  if constexpr(LCT::internal::Has_reference<MetricField>::value) {
-    (void)refmesh;
-    rc = run(metric.reference());
-  } else {
+  if(refmesh) {
     std::vector<Eigen::Vector3d> rp;
     std::vector<std::array<int, 3>> rf;
-    if(refmesh) LCT::Curvature_metric_field_3::to_arrays(*refmesh, rp, rf);
-    else { rp = points; rf = faces; }
-    const LCT::internal::Reference_surface ref(rp, rf);
-    rc = run(ref);
+    LCT::Curvature_metric_field_3::to_arrays(*refmesh, rp, rf);
+    rc = run(LCT::internal::Reference_surface(rp, rf));
+  } else if(patch) {
+    rc = run(LCT::internal::Reference_surface(patch_points, patch_faces));
+  } else {
+    if constexpr(LCT::internal::Has_reference<MetricField>::value) rc = run(metric.reference());
+    else rc = run(LCT::internal::Reference_surface(patch_points, patch_faces));
   }
 
-  // write back
+  // write back: the vertices and patch_faces outside the patch (its border included), then the result
+  std::vector<int> new_id(all_points.size(), -1);
+  std::vector<Eigen::Vector3d> out_points;
+  for(std::size_t g = 0; g < all_points.size(); ++g)
+    if(local[g] < 0) { new_id[g] = int(out_points.size()); out_points.push_back(all_points[g]); }
+  for(const auto& kv : border_vertex) { new_id[kv.second] = int(out_points.size()); out_points.push_back(all_points[kv.second]); }
+  std::vector<int> result_id(patch_points.size());
+  for(std::size_t i = 0; i < patch_points.size(); ++i) {
+    const auto it = border_vertex.find({{patch_points[i][0], patch_points[i][1], patch_points[i][2]}});
+    if(it != border_vertex.end()) result_id[i] = new_id[it->second];
+    else { result_id[i] = int(out_points.size()); out_points.push_back(patch_points[i]); }
+  }
+  std::vector<std::array<int, 3>> out_faces;
+  for(std::size_t k = 0; k < all_faces.size(); ++k)
+    if(!face_selected[k]) out_faces.push_back({{new_id[all_faces[k][0]], new_id[all_faces[k][1]], new_id[all_faces[k][2]]}});
+  for(const auto& f : patch_faces) out_faces.push_back({{result_id[f[0]], result_id[f[1]], result_id[f[2]]}});
   if constexpr(LCT::internal::Has_clear_keeping_maps<PolygonMesh>::value) pmesh.clear_without_removing_property_maps();
   else CGAL::clear(pmesh);
   auto vpm = get(CGAL::vertex_point, pmesh);
   typedef typename boost::property_traits<decltype(vpm)>::value_type Point_3;
   std::vector<vd> nv;
-  nv.reserve(points.size());
-  for(const auto& p : points) {
+  nv.reserve(out_points.size());
+  for(const auto& p : out_points) {
     const vd v = add_vertex(pmesh);
     put(vpm, v, Point_3(p[0], p[1], p[2]));
     nv.push_back(v);
   }
-  for(const auto& f : faces) {
+  for(const auto& f : out_faces) {
     const std::array<vd, 3> vs = {{nv[f[0]], nv[f[1]], nv[f[2]]}};
     if(CGAL::Euler::add_face(vs, pmesh) == GT::null_face())
       throw LCT::Invalid_input_error("anisotropic_remeshing: internal error, the result is not a 2-manifold");
   }
   if constexpr(!std::is_same<decltype(ecm), CGAL::Static_boolean_property_map<ed, false>>::value) {
     for(ed e : edges(pmesh)) put(ecm, e, false);
-    for(const auto& e : features) {
-      const auto h = halfedge(nv[e.first], nv[e.second], pmesh);
+    auto mark = [&](int a, int b) {
+      const auto h = halfedge(nv[a], nv[b], pmesh);
       if(h.second) put(ecm, edge(h.first, pmesh), true);
+    };
+    for(const auto& e : features) {
+      // a border edge of the patch is a feature only if it was one
+      const auto ia = border_vertex.find({{patch_points[e.first][0], patch_points[e.first][1], patch_points[e.first][2]}});
+      const auto ib = border_vertex.find({{patch_points[e.second][0], patch_points[e.second][1], patch_points[e.second][2]}});
+      if(patch && ia != border_vertex.end() && ib != border_vertex.end() &&
+         !given.count(LCT::internal::edge_key(ia->second, ib->second)))
+        continue;
+      mark(result_id[e.first], result_id[e.second]);
     }
+    for(const auto& e : kept_features) mark(new_id[e.first], new_id[e.second]);
   }
   return rc;
 }

@@ -72,6 +72,7 @@ struct Optimizer_options
   double worst_element_target = 0.7; // post-pass on triangles with xi below it; 0 disables
   double valence_tolerance = 1.0;  // valence flips may raise the pair energy by this fraction; < 0 disables
   bool protect_constraints = false; // constrained edges are never split or collapsed
+  bool freeze_border = false;      // border edges are never split (patch remeshing: shared with the rest)
   int max_regularisation_iterations = 200; // outer iterations with split/collapse
   std::function<void(const Iteration_info&)> visitor;
 };
@@ -586,6 +587,7 @@ public:
       int t, i;
       if(!find_edge(c.second.first, c.second.second, t, i)) continue;
       if(m_opt.protect_constraints && m.eseg[t][i] >= 0) continue;
+      if(m_opt.freeze_border && m.n[t][i] < 0) continue;
       const int a = c.second.first, b = c.second.second;
       Point p = 0.5 * (m.point[a] + m.point[b]);
       if(m.eseg[t][i] >= 0) p = m.segments[m.eseg[t][i]].project(p);
