@@ -382,6 +382,24 @@ TEST(SurfaceRemeshing_, PureRelaxationOfAnEllipsoidKeepsCountAndStaysOnTheRefere
   EXPECT_GT(r1.xi.avg, r0.xi.avg);
   EXPECT_TRUE(r1.has_hausdorff);
   EXPECT_LT(r1.hausdorff, 0.05);
+  // do_project(false): the same relaxation without projecting the vertices onto the reference
+  {
+    SMesh m2 = to_surface_mesh(q0, f0);
+    PMP::anisotropic_remeshing(faces(m2), metric, m2, lct::relaxation_only(true).reference_mesh(&ref).do_project(false));
+    std::vector<P3> q2;
+    Faces qf2;
+    from_surface_mesh(m2, q2, qf2);
+    EXPECT_EQ(q2.size(), p.size());
+    double off = 0.;
+    for(const auto& x : q2) off = std::max(off, std::sqrt(R.squared_distance(x)));
+    const auto r2 = CGAL::LCT::compute_quality_report_surface(q2, qf2, metric, &R);
+    std::printf("ellipsoid, pure relaxation without projection: xi -> %.3f/%.3f, LCT energy -> %.4g, farthest vertex %.3g\n",
+                r2.xi.min, r2.xi.avg, r2.lct_energy, off);
+    EXPECT_GT(off, 1e-6) << "the vertices were projected";
+    EXPECT_LT(off, 0.05 * R.bbox_diagonal());
+    EXPECT_LT(r2.lct_energy, r0.lct_energy);
+    EXPECT_GT(r2.xi.min, 0.);
+  }
 }
 
 TEST(SurfaceRemeshing_, TangentStepMatchesFiniteDifferencesOfThe3DEnergy)

@@ -75,7 +75,8 @@ Mesh_optimization_return_code remesh_surface_arrays(std::vector<Vec<3>>& points,
                                                     std::vector<Edge_key>& features, const std::vector<char>& fixed,
                                                     const MetricField& metric, const Reference_surface& reference,
                                                     double tolerance, const Optimizer_options& o,
-                                                    std::size_t target_vertices, Optimizer_statistics* stats)
+                                                    std::size_t target_vertices, Optimizer_statistics* stats,
+                                                    bool project = true)
 {
   Triangle_mesh<3> m;
   build_surface_mesh(points, faces, std::set<Edge_key>(features.begin(), features.end()), fixed, m);
@@ -87,12 +88,14 @@ Mesh_optimization_return_code remesh_surface_arrays(std::vector<Vec<3>>& points,
     const double est = estimate_surface_vertex_count(reference, metric, o.target_edge_length);
     if(!(est > 0)) throw Invalid_input_error("the metric integrates to zero over the surface");
     const Scaled_metric_field<MetricField> scaled(metric, double(m.number_of_vertices()) / est);
-    const Surface_geometry<Scaled_metric_field<MetricField>> geom(scaled, reference, tolerance);
+    Surface_geometry<Scaled_metric_field<MetricField>> geom(scaled, reference, tolerance);
+    geom.project_vertices = project;
     Triangle_optimizer<Surface_geometry<Scaled_metric_field<MetricField>>> opt(m, geom, o);
     rc = opt.run();
     if(stats) { *stats = opt.statistics(); stats->final_scale = scaled.scale(); }
   } else if(target_vertices == 0) {
-    const Surface_geometry<MetricField> geom(metric, reference, tolerance);
+    Surface_geometry<MetricField> geom(metric, reference, tolerance);
+    geom.project_vertices = project;
     Triangle_optimizer<Surface_geometry<MetricField>> opt(m, geom, o);
     rc = opt.run();
     if(stats) *stats = opt.statistics();
@@ -106,7 +109,8 @@ Mesh_optimization_return_code remesh_surface_arrays(std::vector<Vec<3>>& points,
     rc = run_with_vertex_target(m, density_correction * double(target_vertices) / est, o, target_vertices, stats,
                                 [&](Triangle_mesh<3>& mm, double scale, const Optimizer_options& oa, Optimizer_statistics& st) {
                                   const Scaled_metric_field<MetricField> scaled(metric, scale);
-                                  const Surface_geometry<Scaled_metric_field<MetricField>> geom(scaled, reference, tolerance);
+                                  Surface_geometry<Scaled_metric_field<MetricField>> geom(scaled, reference, tolerance);
+                                  geom.project_vertices = project;
                                   Triangle_optimizer<Surface_geometry<Scaled_metric_field<MetricField>>> opt(mm, geom, oa);
                                   const Mesh_optimization_return_code r = opt.run();
                                   st = opt.statistics();
@@ -213,7 +217,10 @@ Mesh_optimization_return_code remesh_surface_impl(std::vector<Eigen::Vector3d>& 
   o.protect_constraints = choose_parameter(get_parameter(np, CGAL::internal_np::protect_constraints), false);
   const std::size_t target = choose_parameter(get_parameter(np, internal_np::number_of_vertices), std::size_t(0));
   // the geometric error control inserts vertices: with a vertex budget it is off unless asked for
-  const double rel_tol = choose_parameter(get_parameter(np, internal_np::geometric_tolerance), target > 0 ? 0. : 1e-4);
+  const bool project = choose_parameter(get_parameter(np, CGAL::internal_np::do_project), true);
+  // without projection the error splits could not lower the error: the error control is off
+  const double rel_tol =
+    project ? choose_parameter(get_parameter(np, internal_np::geometric_tolerance), target > 0 ? 0. : 1e-4) : 0.;
   if(!(rel_tol >= 0)) throw Invalid_input_error("geometric_tolerance must be >= 0");
   internal::validate_surface(points, faces);
   std::vector<char> fixed(points.size(), 0);
@@ -245,7 +252,7 @@ Mesh_optimization_return_code remesh_surface_impl(std::vector<Eigen::Vector3d>& 
   internal::Optimizer_statistics os;
   const Mesh_optimization_return_code rc =
     internal::remesh_surface_arrays(points, faces, features, fixed, metric, reference, rel_tol * reference.bbox_diagonal(),
-                                    o, refine_target, &os);
+                                    o, refine_target, &os, project);
   static_cast<internal::Optimizer_statistics&>(st) = os;
   if(stats) *stats = st;
   feature_edges.assign(features.begin(), features.end());
@@ -282,7 +289,9 @@ namespace Polygon_mesh_processing {
     whose face normals differ by at least `feature_angle` degrees (default 60; 0: none) and the
     border edges; `vertex_is_constrained_map` (fixed vertices); `protect_constraints` (feature
     vertices fixed, feature edges never split or collapsed),
-  - `do_project` (default true; must be true: vertices are always projected onto the reference),
+  - `do_project` (default true): false leaves free vertices where the tangent-plane steps and
+    the edge midpoints put them, without projecting them onto the reference (feature vertices
+    still slide on their curves); the geometric error control is then off,
   - `reference_mesh` (a pointer to the surface to project onto, when it differs from `pmesh`),
   - `visitor` (`after_iteration(const CGAL::LCT::Iteration_info&)`), `quality_guard`,
     `valence_flip_tolerance`, `min_quality_target`, `convergence`, `freeze_bound`, `do_freeze`.
@@ -304,8 +313,6 @@ Mesh_optimization_return_code anisotropic_remeshing(const FaceRange& face_range,
 
   typedef typename GT::face_descriptor fd;
   if(num_faces(pmesh) == 0) throw LCT::Invalid_input_error("anisotropic_remeshing: empty mesh");
-  if(!choose_parameter(get_parameter(np, CGAL::internal_np::do_project), true))
-    throw LCT::Invalid_input_error("anisotropic_remeshing: do_project(false) is not supported: vertices always stay on the reference");
   if(!CGAL::is_triangle_mesh(pmesh)) throw LCT::Invalid_input_error("anisotropic_remeshing: not a triangle mesh");
 
   // arrays of the whole mesh (validated as a whole)

@@ -196,6 +196,9 @@ struct Surface_geometry
   const MetricField& metric_field;
   const Reference_surface& reference;
   double tolerance;  // geometric tolerance (absolute); 0 disables the error tests
+  bool project_vertices = true; // false (do_project(false)): free vertices are not projected onto the reference
+  /// a free vertex position: projected onto the reference, unless projection is off
+  Point onto(const Point& y) const { return project_vertices ? reference.project(y) : y; }
   double cos_fold;   // new triangles: normal within this angle of the replaced triangles' normal
 
   static bool tensor_ok(const Tensor& M)
@@ -239,7 +242,7 @@ struct Surface_geometry
     return n.dot(reference.normal((a + b + c) / 3.)) > cos_fold * ln;
   }
   Vec<3> area_normal(const Point& a, const Point& b, const Point& c) const { return (b - a).cross(c - a); }
-  Point project_free(const Point& p) const { return reference.project(p); }
+  Point project_free(const Point& p) const { return onto(p); }
   /// a collapse may not create a triangle whose centre or edge midpoints leave the tolerance
   bool collapse_keeps_error(const Point& t, const Point& x, const Point& y) const
   {
@@ -290,7 +293,7 @@ struct Surface_geometry
     std::vector<int> star;
     m.star(a, star);
     const Eigen::Matrix<double, 3, 2> B = tangent_basis(star_normal(m, a, star));
-    return reference.project(Point(base + B * d));
+    return onto(Point(base + B * d));
   }
 
   /// sum of E_tau over the star of a with a at (p, Mp), in 3D (each triangle in its own plane)
@@ -335,12 +338,12 @@ struct Surface_geometry
     Vec<2> last_2 = Vec<2>::Zero();
     auto project = [&](const Vec<2>& d) {
       const Point y = p0 + B * d;
-      last_x = curve ? curve->project(y) : reference.project(y);
+      last_x = curve ? curve->project(y) : onto(y);
       last_2 = to2(last_x);
       return last_2;
     };
     auto metric2 = [&](const Vec<2>& d) {
-      const Point x = (d == last_2) ? last_x : reference.project(Point(p0 + B * d));
+      const Point x = (d == last_2) ? last_x : onto(Point(p0 + B * d));
       return tangent(metric(x));
     };
     Vertex_update<2> u;
@@ -354,7 +357,7 @@ struct Surface_geometry
                                        eval, guard);
     }
     if(!u.moved) return r;
-    const Point x = (u.p == last_2) ? last_x : (curve ? curve->project(Point(p0 + B * u.p)) : reference.project(Point(p0 + B * u.p)));
+    const Point x = (u.p == last_2) ? last_x : (curve ? curve->project(Point(p0 + B * u.p)) : onto(Point(p0 + B * u.p)));
     const Tensor Mx = metric(x);
     // no folded or degenerate triangle, and the true 3D star energy must decrease
     for(std::size_t k = 0; k < star.size(); ++k) {
