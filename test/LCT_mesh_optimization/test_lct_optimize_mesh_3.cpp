@@ -30,9 +30,8 @@ void arrays(const C3t3& c3t3, std::vector<Eigen::Vector3d>& pts, std::vector<std
   pts = m.points;
   tets = m.tetrahedra;
 }
-} // namespace
-
-TEST(LctOptimizeMesh3_, AfterMakeMesh3TheComplexStaysValidAndImproves)
+// the unit cube as a polyhedron, and make_mesh_3 criteria of one size
+Polyhedron unit_cube()
 {
   std::vector<Eigen::Vector3d> bp;
   std::vector<std::array<int, 3>> bf;
@@ -41,11 +40,21 @@ TEST(LctOptimizeMesh3_, AfterMakeMesh3TheComplexStaysValidAndImproves)
   std::vector<Polyhedron::Vertex_index> vi;
   for(const auto& p : bp) vi.push_back(poly.add_vertex(K::Point_3(p[0], p[1], p[2])));
   for(const auto& f : bf) poly.add_face(vi[f[0]], vi[f[1]], vi[f[2]]);
-  Domain domain(poly);
+  return poly;
+}
+Criteria box_criteria(double size)
+{
+  return Criteria(CGAL::parameters::edge_size = size, CGAL::parameters::facet_size = size,
+                  CGAL::parameters::facet_distance = 0.01, CGAL::parameters::cell_size = size,
+                  CGAL::parameters::cell_radius_edge_ratio = 3);
+}
+} // namespace
+
+TEST(LctOptimizeMesh3_, AfterMakeMesh3TheComplexStaysValidAndImproves)
+{
+  Domain domain(unit_cube());
   domain.detect_features();
-  Criteria criteria(CGAL::parameters::edge_size = 0.15, CGAL::parameters::facet_size = 0.15,
-                    CGAL::parameters::facet_distance = 0.01, CGAL::parameters::cell_size = 0.15,
-                    CGAL::parameters::cell_radius_edge_ratio = 3);
+  const Criteria criteria = box_criteria(0.15);
   C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, CGAL::parameters::no_perturb(), CGAL::parameters::no_exude());
   const CGAL::LCT::Uniform_metric_field<3> metric(Eigen::Vector3d(400., 100., 100.).asDiagonal().toDenseMatrix());
   std::vector<Eigen::Vector3d> p0, p1;
@@ -196,18 +205,9 @@ TEST(LctOptimizeMesh3_, OnADelaunayTriangulation3)
 
 TEST(LctOptimizeMesh3_, OnConvertToTriangulation3KeepsSubdomainsAndDropsOutsideCells)
 {
-  std::vector<Eigen::Vector3d> bp;
-  std::vector<std::array<int, 3>> bf;
-  CGAL::LCT::box_surface(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 1, 1), 1, bp, bf);
-  Polyhedron poly;
-  std::vector<Polyhedron::Vertex_index> vi;
-  for(const auto& p : bp) vi.push_back(poly.add_vertex(K::Point_3(p[0], p[1], p[2])));
-  for(const auto& f : bf) poly.add_face(vi[f[0]], vi[f[1]], vi[f[2]]);
-  Domain domain(poly);
+  Domain domain(unit_cube());
   domain.detect_features();
-  Criteria criteria(CGAL::parameters::edge_size = 0.25, CGAL::parameters::facet_size = 0.25,
-                    CGAL::parameters::facet_distance = 0.01, CGAL::parameters::cell_size = 0.25,
-                    CGAL::parameters::cell_radius_edge_ratio = 3);
+  const Criteria criteria = box_criteria(0.25);
   C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, CGAL::parameters::no_perturb(), CGAL::parameters::no_exude());
   auto tr = CGAL::convert_to_triangulation_3(std::move(c3t3));
   std::size_t outside = 0, inside = 0;
