@@ -26,7 +26,6 @@
 #include <CGAL/Mesh_criteria_3.h>
 #include <CGAL/Polyhedral_mesh_domain_with_features_3.h>
 #include <CGAL/make_mesh_3.h>
-#include <CGAL/refine_mesh_3.h>
 #include <CGAL/tetrahedral_remeshing.h>
 #include <boost/functional/hash.hpp>
 #include <unordered_set>
