@@ -402,6 +402,45 @@ TEST(SurfaceRemeshing_, PureRelaxationOfAnEllipsoidKeepsCountAndStaysOnTheRefere
   }
 }
 
+// a metric much coarser than the geometric tolerance allows (100 I on the unit sphere: edges of
+// 0.1 where the tolerance needs about 0.05): the error control refines and the regularisation
+// settles. Before the error-vertex rule, error splits and metric collapses cycled until the
+// 200-iteration cap, with thousands of each per iteration, on the first case.
+TEST(SurfaceRemeshing_, CoarseMetricWithToleranceSettlesWithinTheTolerance)
+{
+  using namespace CGAL::LCT::internal;
+  std::vector<P3> fine, coarse, medium;
+  Faces ffine, fcoarse, fmedium;
+  icosphere(5, 1., fine, ffine);       // 10242 vertices
+  icosphere(4, 1., medium, fmedium);   // 2562 vertices
+  icosphere(3, 1., coarse, fcoarse);   // 642 vertices
+  const Uniform_3 metric{100. * Eigen::Matrix3d::Identity()};
+  struct Case { const char* name; const std::vector<P3>* rp; const Faces* rf; const std::vector<P3>* p; const Faces* f; };
+  for(const Case& c : {Case{"the reference itself (2562 v)", &medium, &fmedium, &medium, &fmedium},
+                       Case{"642 v on a 10242 v reference", &fine, &ffine, &coarse, &fcoarse}}) {
+    const Reference_surface R(*c.rp, *c.rf);
+    std::vector<P3> p = *c.p;
+    Faces f = *c.f;
+    std::vector<Edge_key> features;
+    Surface_remeshing_statistics st;
+    const double tol = 1e-4;
+    const auto rc = CGAL::LCT::remesh_surface(p, f, features, {}, metric, R, CGAL::LCT::parameters::geometric_tolerance(tol), &st);
+    std::printf("unit sphere, 100 I, tolerance %g, %s: %zu vertices, %d outer iterations, %zu splits, %zu collapses, %.2f s\n",
+                tol, c.name, p.size(), st.outer_iterations, st.splits, st.collapses, st.seconds);
+    EXPECT_EQ(rc, CGAL::CONVERGENCE_REACHED) << c.name;
+    EXPECT_LT(st.outer_iterations, 40) << c.name;
+    const double eps = tol * R.bbox_diagonal();
+    double worst = 0.;
+    for(const auto& t : f) {
+      worst = std::max(worst, R.squared_distance((p[t[0]] + p[t[1]] + p[t[2]]) / 3.));
+      for(int k = 0; k < 3; ++k) worst = std::max(worst, R.squared_distance(0.5 * (p[t[k]] + p[t[(k + 1) % 3]])));
+    }
+    // the last relaxation sweeps run after the last error scan: 50% of slack (measured: 31%)
+    EXPECT_LT(std::sqrt(worst), 1.5 * eps) << c.name << ": centres and midpoints beyond the tolerance";
+    for(const auto& x : p) EXPECT_LT(R.squared_distance(x), 1e-18) << "vertex off the reference";
+  }
+}
+
 TEST(SurfaceRemeshing_, TangentStepMatchesFiniteDifferencesOfThe3DEnergy)
 {
   // a planar star in a tilted plane: the star expressed in the vertex's tangent frame with the

@@ -267,6 +267,62 @@ struct Surface_geometry
     return false;
   }
   bool beyond_tolerance(const Point& x) const { return reference.squared_distance(x) > tolerance * tolerance; }
+  double absolute_tolerance() const { return tolerance; }
+
+  /// A reference vertex farther than the tolerance from the mesh (the other one-sided distance:
+  /// a mesh triangle bridging a groove of the reference has its centre and midpoints close to
+  /// the groove's sides while the groove's bottom is far): `point` (the reference vertex), the
+  /// mesh triangle `t` closest to it, and the side `edge` of t (the index of the opposite vertex)
+  /// when the closest point is on that side, else -1.
+  struct Uncovered_point { double squared_distance; int t; int edge; Point point; };
+  std::vector<Uncovered_point> reference_points_beyond_tolerance(const Mesh& m) const
+  {
+    std::vector<Uncovered_point> out;
+    if(!(tolerance > 0) || !project_vertices) return out;
+    typedef Reference_surface::K K;
+    typedef std::vector<K::Triangle_3>::const_iterator It;
+    typedef AABB_triangle_primitive<K, It> Prim;
+    typedef AABB_tree<AABB_traits<K, Prim>> Tree;
+    std::vector<K::Triangle_3> tris;
+    std::vector<int> ids;
+    auto pt = [](const Point& x) { return K::Point_3(x[0], x[1], x[2]); };
+    for(int t = 0; t < int(m.v.size()); ++t) {
+      if(!m.alive[t]) continue;
+      K::Triangle_3 tr(pt(m.point[m.v[t][0]]), pt(m.point[m.v[t][1]]), pt(m.point[m.v[t][2]]));
+      if(tr.is_degenerate()) continue;
+      tris.push_back(tr);
+      ids.push_back(t);
+    }
+    if(tris.empty()) return out;
+    Tree tree(tris.begin(), tris.end());
+    tree.accelerate_distance_queries();
+    const double e2 = tolerance * tolerance;
+    for(const Point& x : reference.points()) {
+      const auto cp = tree.closest_point_and_primitive(pt(x));
+      const Point q(cp.first.x(), cp.first.y(), cp.first.z());
+      const double d2 = (q - x).squaredNorm();
+      if(!(d2 > e2)) continue;
+      const int t = ids[cp.second - tris.begin()];
+      // barycentric coordinates of q in t: a side when one is (about) 0
+      const Point a = m.point[m.v[t][0]], b = m.point[m.v[t][1]], c = m.point[m.v[t][2]];
+      const Vec<3> e0 = b - a, e1 = c - a, d = q - a;
+      const double d00 = e0.dot(e0), d01 = e0.dot(e1), d11 = e1.dot(e1), d20 = d.dot(e0), d21 = d.dot(e1);
+      const double den = d00 * d11 - d01 * d01;
+      int edge = -1;
+      if(den > 0) {
+        const double w1 = (d11 * d20 - d01 * d21) / den, w2 = (d00 * d21 - d01 * d20) / den, w0 = 1. - w1 - w2;
+        const double small = 1e-3;
+        if(w0 < small) edge = 0;
+        else if(w1 < small) edge = 1;
+        else if(w2 < small) edge = 2;
+      }
+      out.push_back({d2, t, edge, x});
+    }
+    std::sort(out.begin(), out.end(), [](const Uncovered_point& u, const Uncovered_point& v) {
+      return u.squared_distance > v.squared_distance;
+    });
+    return out;
+  }
   double area_scale(const Mesh&) const { return reference.bbox_diagonal() * reference.bbox_diagonal(); }
 
   /// area-weighted normal of the star of a

@@ -133,6 +133,9 @@ struct Planar_geometry_2
   bool has_error_control() const { return false; }
   template <typename Fan> bool covered_by(const Point&, const Fan&) const { return true; }
   bool beyond_tolerance(const Point&) const { return false; }
+  double absolute_tolerance() const { return 0.; }
+  struct Uncovered_point { double squared_distance; int t; int edge; Point point; };
+  std::vector<Uncovered_point> reference_points_beyond_tolerance(const Mesh&) const { return {}; }
   /// the domain's measure scale for the area floor: the bounding-box area
   double area_scale(const Mesh& m) const
   {
@@ -596,6 +599,7 @@ public:
       if constexpr(Geometry::checks_splits)
         if(!split_is_valid(t, i, p, Mp)) continue;
       const int nv = m.split_edge(t, i, p, Mp);
+      if(nv < int(m_error_vertex.size())) m_error_vertex[nv] = 0; // a reused slot
       wake_vertex(nv); wake_vertex(a); wake_vertex(b);
       m_moved.push_back(nv); // its star holds every changed triangle
       ++ns;
@@ -613,6 +617,7 @@ public:
     if(!m_geom.has_error_control()) return 0;
     std::size_t ns = 0;
     std::vector<std::pair<int, int>> edges;
+    const double tol2 = m_geom.absolute_tolerance() * m_geom.absolute_tolerance();
     // only the triangles with a vertex changed since the previous scan can have a new error
     m_changed.resize(m.point.size(), 1);
     std::vector<char> scan(m.v.size(), 0);
@@ -624,17 +629,27 @@ public:
         for(int i = 0; i < 3; ++i) {
           const int a = m.v[t][next3(i)], b = m.v[t][prev3(i)];
           if(m.n[t][i] >= 0 && a > b) continue;
-          if(m.eseg[t][i] >= 0) continue; // feature edges follow their curve
-          if(m_geom.beyond_tolerance(Point(0.5 * (m.point[a] + m.point[b])))) edges.emplace_back(a, b);
+          const Point mid = 0.5 * (m.point[a] + m.point[b]);
+          if(m.eseg[t][i] >= 0) {
+            // a feature edge: its chord must stay within the tolerance of its curve (otherwise
+            // the centres of the triangles beside it are beyond the tolerance, and face splits
+            // cannot bring them back)
+            const Point q = m.segments[m.eseg[t][i]].project(mid);
+            if((q - mid).squaredNorm() > tol2) edges.emplace_back(a, b);
+          } else if(m_geom.beyond_tolerance(mid)) {
+            edges.emplace_back(a, b);
+          }
         }
     for(const auto& e : edges) {
       if(time_is_up()) break;
       int t, i;
-      if(!find_edge(e.first, e.second, t, i) || m.eseg[t][i] >= 0) continue;
-      const Point p = m_geom.project_free(Point(0.5 * (m.point[e.first] + m.point[e.second])));
+      if(!find_edge(e.first, e.second, t, i)) continue;
+      const Point mid = 0.5 * (m.point[e.first] + m.point[e.second]);
+      const Point p = m.eseg[t][i] >= 0 ? Point(m.segments[m.eseg[t][i]].project(mid)) : m_geom.project_free(mid);
       const Tensor Mp = metric_at(p);
       if(!split_is_valid(t, i, p, Mp)) continue;
       const int nv = m.split_edge(t, i, p, Mp);
+      mark_error_vertex(nv);
       wake_vertex(nv); wake_vertex(e.first); wake_vertex(e.second);
       m_moved.push_back(nv);
       ++ns;
@@ -644,23 +659,74 @@ public:
       if(!scan[t] || !m.alive[t] || time_is_up()) continue;
       const Point c = (m.point[m.v[t][0]] + m.point[m.v[t][1]] + m.point[m.v[t][2]]) / 3.;
       if(!m_geom.beyond_tolerance(c)) continue;
-      const Point p = m_geom.project_free(c);
-      const Tensor Mp = metric_at(p);
-      bool ok = true;
-      for(int i = 0; i < 3 && ok; ++i) {
-        const int x = m.v[t][i], y = m.v[t][next3(i)];
-        const Local_triangle L = local(p, Mp, x, y);
-        ok = signed_volume<2>(L.P) > m_area_floor && m_geom.fold_free(p, m.point[x], m.point[y], normal(t));
+      if(error_face_split(t, m_geom.project_free(c))) ++ns;
+    }
+    // the other direction: reference vertices farther than the tolerance from the mesh are
+    // inserted (into the closest triangle, or on its closest side), at most one per triangle
+    const auto uncovered = m_geom.reference_points_beyond_tolerance(m);
+    if(!uncovered.empty()) {
+      std::vector<char> touched(m.v.size(), 0);
+      for(const auto& u : uncovered) {
+        if(time_is_up()) break;
+        if(u.t >= int(touched.size()) || touched[u.t] || !m.alive[u.t]) continue;
+        const int t = u.t;
+        int t2 = -1;
+        if(u.edge >= 0) {
+          if(m.eseg[t][u.edge] >= 0) continue; // a feature edge: its own chord test above
+          t2 = m.n[t][u.edge];
+          if(t2 >= 0 && touched[t2]) continue;
+          const Tensor Mp = metric_at(u.point);
+          if(!split_is_valid(t, u.edge, u.point, Mp)) continue;
+          touched[t] = 1;
+          if(t2 >= 0) touched[t2] = 1;
+          const int nv = m.split_edge(t, u.edge, u.point, Mp);
+          mark_error_vertex(nv);
+          wake_vertex(nv);
+          m_moved.push_back(nv);
+          ++ns;
+        } else {
+          touched[t] = 1;
+          if(error_face_split(t, u.point)) ++ns;
+        }
+        // the changed triangles (the new vertex's star) are not split again in this pass
+        touched.resize(m.v.size(), 1);
+        if(!m_moved.empty() && m_moved.back() >= 0 && m.vertex_alive(m_moved.back())) {
+          m.star(m_moved.back(), m_star);
+          for(int x : m_star) touched[x] = 1;
+        }
       }
-      if(!ok) continue;
-      const int nv = m.split_face(t, p, Mp);
-      wake_vertex(nv);
-      m_moved.push_back(nv);
-      ++ns;
     }
     m_stats.splits += ns;
     return ns;
   }
+
+  /// inserts p (on the reference) into triangle t if no new triangle degenerates or folds
+  bool error_face_split(int t, const Point& p)
+  {
+    Mesh& m = m_mesh;
+    const Tensor Mp = metric_at(p);
+    for(int i = 0; i < 3; ++i) {
+      const int x = m.v[t][i], y = m.v[t][next3(i)];
+      const Local_triangle L = local(p, Mp, x, y);
+      if(!(signed_volume<2>(L.P) > m_area_floor && m_geom.fold_free(p, m.point[x], m.point[y], normal(t)))) return false;
+    }
+    const int nv = m.split_face(t, p, Mp);
+    mark_error_vertex(nv);
+    wake_vertex(nv);
+    m_moved.push_back(nv);
+    return true;
+  }
+
+  /// the vertices inserted by the error control are never removed by the metric collapses: a
+  /// collapse there undoes the split, the relaxation moves the vertices around, and the two
+  /// passes cycle (thousands of splits and collapses per iteration on a metric coarser than the
+  /// tolerance allows)
+  void mark_error_vertex(int v)
+  {
+    if(int(m_error_vertex.size()) <= v) m_error_vertex.resize(v + 1, 0);
+    m_error_vertex[v] = 1;
+  }
+  bool is_error_vertex(int v) const { return v < int(m_error_vertex.size()) && m_error_vertex[v]; }
 
   /// For a collapse of `removed` into `kept` at `target` (tensor Mt): checks the triangles of the
   /// star of `v` (removed or kept) that do not contain the other end point, as they will be with
@@ -744,11 +810,11 @@ public:
       // candidate (removed, kept, position) triples
       bool done = false;
       auto allowed = [&](int r, int k) {
-        if(m.kind[r] == CORNER_VERTEX) return false;
+        if(m.kind[r] == CORNER_VERTEX || is_error_vertex(r)) return false;
         if(m.kind[r] == SEGMENT_VERTEX) return constrained && m.eseg[t][i] == m.seg[r];
         return true; // free vertex (interior)
       };
-      if(m.kind[a] == FREE_VERTEX && m.kind[b] == FREE_VERTEX)
+      if(m.kind[a] == FREE_VERTEX && m.kind[b] == FREE_VERTEX && !is_error_vertex(a) && !is_error_vertex(b))
         done = try_collapse(a, b, m_geom.project_free(Point(0.5 * (m.point[a] + m.point[b]))));
       if(!done && allowed(a, b)) done = try_collapse(a, b, m.point[b]);
       if(!done && allowed(b, a)) done = try_collapse(b, a, m.point[a]);
@@ -824,6 +890,13 @@ public:
       info.seconds = m_timer.time();
       if(m_opt.visitor) { info.energy = total_energy(); m_opt.visitor(info); }
       if(time_is_up()) { rc = TIME_LIMIT_REACHED; break; }
+      // the relaxation may have moved triangles beyond the tolerance after this iteration's
+      // error scan: a settled run scans once more, and goes on if that splits
+      const bool settled = (!topo_changed || !refine) && (conv < m_opt.convergence || frozen);
+      if(settled && refine && m_geom.has_error_control() && it < max_outer) {
+        const std::size_t ne = error_split_pass();
+        if(ne > 0) continue; // (the quiet-iteration rule still bounds this)
+      }
       if(!topo_changed && (conv < m_opt.convergence || frozen)) {
         converged = true;
         rc = frozen ? ALL_VERTICES_FROZEN : CONVERGENCE_REACHED;
@@ -870,6 +943,7 @@ protected:
   std::vector<int> m_valence;
   std::vector<char> m_open;
   std::vector<char> m_changed; // per vertex, for the error scan
+  std::vector<char> m_error_vertex; // per vertex: inserted by the error control
   std::vector<Star_simplex<2>> m_star_simplices;
   std::vector<int> m_moved, m_tri_stamp;
   int m_stamp = 0;

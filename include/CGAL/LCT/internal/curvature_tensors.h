@@ -131,6 +131,9 @@ inline std::vector<Curvature_at_vertex> estimate_curvature_tensors(const std::ve
     if(w[i] > 0) T[i] /= w[i];
   // smoothing: one-ring averages of the tangent tensors, each rotated onto the vertex's tangent plane
   if(smoothing_iterations > 0) {
+    // the angle scale of the bilateral weights below (15 degrees; measured on fandisk, fertility
+    // and the rocker arm against plain averaging: see the manual)
+    const double smoothing_normal_scale = 15. * M_PI / 180.;
     std::vector<std::vector<int>> nb(nv);
     for(const auto& t : f)
       for(int k = 0; k < 3; ++k) {
@@ -145,8 +148,14 @@ inline std::vector<Curvature_at_vertex> estimate_curvature_tensors(const std::ve
         double wa = area[i];
         for(int j : nb[i]) {
           const M3c R = rotation_between(n[j], n[i]);
-          acc += area[j] * (R * T[j] * R.transpose());
-          wa += area[j];
+          // bilateral weight: neighbours across a tight bend (normals far apart) count less,
+          // so that the smoothing removes estimation noise without flattening the curvature
+          // peak of a narrow blend
+          const double ang = std::acos(std::max(-1., std::min(1., n[j].dot(n[i]))));
+          const double s = ang / smoothing_normal_scale;
+          const double wj = area[j] * std::exp(-s * s);
+          acc += wj * (R * T[j] * R.transpose());
+          wa += wj;
         }
         S[i] = wa > 0 ? M3c(acc / wa) : T[i];
       }
