@@ -59,7 +59,7 @@ struct Case
   double tolerance = 0.; // geometric tolerance (relative to the diagonal), as lct_remesh_surface --tolerance
 };
 
-static std::vector<Case> default_cases() { return {{"fertility", 12480, 5e-4}, {"fandisk", 7950, 0.}, {"rocker-arm", 5550, 0.}}; }
+static std::vector<Case> default_cases() { return {{"fertility", 12480, 0.}, {"fandisk", 7950, 0.}, {"rocker-arm", 5550, 0.}}; }
 static Case quick_case() { return {"fertility_small", 2500}; }
 
 // ============================================================================ input (as lct_remesh_surface)
@@ -292,7 +292,7 @@ static std::string cpu_model()
 static void usage(std::ostream& os)
 {
   os << "usage: bench_surface [--case fertility|fandisk|rocker-arm|fertility_small] [--quick] [--no-peers]\n"
-        "                     [--data-dir DIR]\n"
+        "                     [--data-dir DIR] [--tolerance T]\n"
         "Times our anisotropic_remeshing (the pipeline of lct_remesh_surface --vertices N) against CGAL's\n"
         "isotropic_remeshing aimed at the same vertex count, on the shared surface meshes; both meshes are\n"
         "evaluated under our curvature metric of the input. Prints figures, never pass/fail. Progress on stderr.\n"
@@ -300,6 +300,8 @@ static void usage(std::ostream& os)
         "  --case NAME      one of them (or fertility_small, N=2500)\n"
         "  --quick          only fertility_small N=2500 (a smoke run)\n"
         "  --no-peers       skip CGAL's isotropic_remeshing\n"
+        "  --tolerance T    our geometric tolerance for every case (relative to the diagonal; default 0,\n"
+        "                   as lct_remesh_surface --vertices N)\n"
         "  --data-dir DIR   the shared data (holds meshes/); default: the build's LCT_SHARED_DATA_DIR,\n"
         "                   else ../../../shared/data from this source file\n";
 }
@@ -308,6 +310,7 @@ int main(int argc, char** argv)
 {
   std::string which, data_dir = LCT_SHARED_DATA_DIR;
   bool peers = true, quick = false;
+  double tolerance = -1.;
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -318,6 +321,12 @@ int main(int argc, char** argv)
     else if(a == "--quick") quick = true;
     else if(a == "--no-peers") peers = false;
     else if(a == "--data-dir") data_dir = value();
+    else if(a == "--tolerance") {
+      const std::string v = value();
+      char* end = nullptr;
+      tolerance = std::strtod(v.c_str(), &end);
+      if(end == v.c_str() || *end != 0 || !(tolerance >= 0)) { std::cerr << "bench_surface: --tolerance needs a number >= 0\n"; return 2; }
+    }
     else if(a == "-h" || a == "--help") { usage(std::cout); return 0; }
     else { std::cerr << "bench_surface: unknown option '" << a << "'\n"; usage(std::cerr); return 2; }
   }
@@ -334,6 +343,8 @@ int main(int argc, char** argv)
       return 2;
     }
   }
+  if(tolerance >= 0)
+    for(Case& c : cases) c.tolerance = tolerance;
   if(data_dir.empty()) {
     const fs::path src(__FILE__);
     if(src.is_absolute()) data_dir = (src.parent_path() / "../../../shared/data").lexically_normal().string();
