@@ -441,6 +441,60 @@ TEST(SurfaceRemeshing_, CoarseMetricWithToleranceSettlesWithinTheTolerance)
   }
 }
 
+// the reference-to-mesh side of the error control: a narrow dent of the reference that no mesh
+// centre or edge midpoint sees (a triangle bridges it) is found and inserted
+TEST(SurfaceRemeshing_, ErrorControlFindsADentBridgedByATriangle)
+{
+  using namespace CGAL::LCT::internal;
+  // the reference: the unit square, 101 x 101 vertices, a dent of depth 0.05 and width 0.015 at
+  // (0.40, 0.45), 0.08 or more from every centre and midpoint of the start mesh
+  const P3 dent(0.40, 0.45, 0.);
+  auto height = [&](double x, double y) {
+    const double r2 = (x - dent[0]) * (x - dent[0]) + (y - dent[1]) * (y - dent[1]);
+    return -0.05 * std::exp(-r2 / (2. * 0.015 * 0.015));
+  };
+  auto grid = [&](int n, std::vector<P3>& p, Faces& f) {
+    p.clear();
+    f.clear();
+    for(int j = 0; j <= n; ++j)
+      for(int i = 0; i <= n; ++i) p.emplace_back(double(i) / n, double(j) / n, height(double(i) / n, double(j) / n));
+    for(int j = 0; j < n; ++j)
+      for(int i = 0; i < n; ++i) {
+        const int a = j * (n + 1) + i;
+        f.push_back({{a, a + 1, a + n + 2}});
+        f.push_back({{a, a + n + 2, a + n + 1}});
+      }
+  };
+  std::vector<P3> rp, p;
+  Faces rf, f;
+  grid(100, rp, rf);
+  grid(3, p, f); // vertices at thirds: no centre or midpoint within 0.05 of the dent
+  const Reference_surface R(rp, rf);
+  const Uniform_3 metric{9. * Eigen::Matrix3d::Identity()};
+  const double eps = 1e-3 * R.bbox_diagonal();
+  Triangle_mesh<3> m;
+  build_surface_mesh(p, f, {}, {}, m);
+  Surface_geometry<Uniform_3> geom(metric, R, eps);
+  for(int t = 0; t < int(m.v.size()); ++t) {
+    const P3 c = (m.point[m.v[t][0]] + m.point[m.v[t][1]] + m.point[m.v[t][2]]) / 3.;
+    EXPECT_FALSE(geom.beyond_tolerance(c)) << "the test needs the dent unseen by the centres";
+    for(int k = 0; k < 3; ++k) EXPECT_FALSE(geom.beyond_tolerance(0.5 * (m.point[m.v[t][k]] + m.point[m.v[t][(k + 1) % 3]])));
+  }
+  const auto u = geom.reference_points_beyond_tolerance(m);
+  ASSERT_FALSE(u.empty());
+  EXPECT_NEAR(std::sqrt(u.front().squared_distance), 0.05, 0.005) << "the deepest point first";
+  EXPECT_LT((u.front().point - P3(dent[0], dent[1], -0.05)).norm(), 0.02);
+  for(std::size_t i = 1; i < u.size(); ++i) EXPECT_LE(u[i].squared_distance, u[i - 1].squared_distance);
+  // the whole run: every reference vertex ends within the tolerance (plus the relaxation's slack)
+  std::vector<Edge_key> features;
+  CGAL::LCT::remesh_surface(p, f, features, {}, metric, R, CGAL::LCT::parameters::geometric_tolerance(1e-3));
+  const Reference_surface out(p, f);
+  double worst = 0.;
+  for(const auto& x : rp) worst = std::max(worst, out.squared_distance(x));
+  std::printf("dent: %zu vertices, reference-to-mesh %.3g (tolerance %.3g)\n", p.size(), std::sqrt(worst), eps);
+  EXPECT_LT(std::sqrt(worst), 1.5 * eps);
+}
+
 TEST(SurfaceRemeshing_, TangentStepMatchesFiniteDifferencesOfThe3DEnergy)
 {
   // a planar star in a tilted plane: the star expressed in the vertex's tangent frame with the
