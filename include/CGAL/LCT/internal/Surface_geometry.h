@@ -269,15 +269,12 @@ struct Surface_geometry
   bool beyond_tolerance(const Point& x) const { return reference.squared_distance(x) > tolerance * tolerance; }
   double absolute_tolerance() const { return tolerance; }
 
-  /// A reference vertex farther than the tolerance from the mesh (the other one-sided distance:
-  /// a mesh triangle bridging a groove of the reference has its centre and midpoints close to
-  /// the groove's sides while the groove's bottom is far): `point` (the reference vertex), the
-  /// mesh triangle `t` closest to it, and the side `edge` of t (the index of the opposite vertex)
-  /// when the closest point is on that side, else -1.
-  struct Uncovered_point { double squared_distance; int t; int edge; Point point; };
-  std::vector<Uncovered_point> reference_points_beyond_tolerance(const Mesh& m) const
+  /// The reference vertices farther than the tolerance from the mesh (the other one-sided
+  /// distance: a mesh triangle bridging a groove of the reference has its centre and midpoints
+  /// close to the groove's sides while the groove's bottom is far), farthest first.
+  std::vector<Uncovered_point<Point>> reference_points_beyond_tolerance(const Mesh& m) const
   {
-    std::vector<Uncovered_point> out;
+    std::vector<Uncovered_point<Point>> out;
     if(!(tolerance > 0) || !project_vertices) return out;
     typedef Reference_surface::K K;
     typedef std::vector<K::Triangle_3>::const_iterator It;
@@ -318,7 +315,7 @@ struct Surface_geometry
       }
       out.push_back({d2, t, edge, x});
     }
-    std::sort(out.begin(), out.end(), [](const Uncovered_point& u, const Uncovered_point& v) {
+    std::sort(out.begin(), out.end(), [](const Uncovered_point<Point>& u, const Uncovered_point<Point>& v) {
       return u.squared_distance > v.squared_distance;
     });
     return out;

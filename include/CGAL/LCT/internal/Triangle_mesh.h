@@ -26,6 +26,12 @@ namespace CGAL {
 namespace LCT {
 namespace internal {
 
+/// a reference point farther than the tolerance from a mesh (error control): the mesh triangle
+/// `t` closest to it, and the side `edge` of t (the index of the opposite vertex) when the
+/// closest point is on that side, else -1
+template <typename Point>
+struct Uncovered_point { double squared_distance; int t; int edge; Point point; };
+
 inline int next3(int i) { return i == 2 ? 0 : i + 1; }
 inline int prev3(int i) { return i == 0 ? 2 : i - 1; }
 

@@ -134,8 +134,7 @@ struct Planar_geometry_2
   template <typename Fan> bool covered_by(const Point&, const Fan&) const { return true; }
   bool beyond_tolerance(const Point&) const { return false; }
   double absolute_tolerance() const { return 0.; }
-  struct Uncovered_point { double squared_distance; int t; int edge; Point point; };
-  std::vector<Uncovered_point> reference_points_beyond_tolerance(const Mesh&) const { return {}; }
+  std::vector<Uncovered_point<Point>> reference_points_beyond_tolerance(const Mesh&) const { return {}; }
   /// the domain's measure scale for the area floor: the bounding-box area
   double area_scale(const Mesh& m) const
   {
