@@ -29,7 +29,9 @@ namespace LCT {
 /*!
   \ingroup PkgLCTRef
   A tetrahedral mesh as arrays (0-based): the input and output of the array-level volume entry
-  points. `boundary_faces` are oriented outwards, with their surface patch in `boundary_patches`;
+  points. `boundary_faces` are oriented outwards, with their surface patch in `boundary_patches`
+  (output only; they include the faces between two subdomains, oriented outwards from the smaller
+  subdomain index);
   `tensors` are the metric tensors at the vertices (output only).
 */
 struct Tetrahedral_mesh_3
@@ -261,7 +263,11 @@ void rebuild_triangulation_3(Tr& tr, const std::vector<Eigen::Vector3d>& pts, co
   energy-decreasing 2-3 flips and edge removals), then the sliver pass. The boundary is the
   mesh's own boundary faces: boundary vertices slide on it (projected through AABB trees), vertices
   on its sharp edges (`feature_angle`, default 60 degrees) slide along them, corners are fixed.
-  The result replaces `mesh` (tensors filled in).
+  With several `subdomains`, the faces between two subdomains (internal interfaces) are
+  constrained like the boundary: their vertices slide on them, no flip crosses them, every
+  tetrahedron keeps its subdomain, and the edges where the interfaces meet the boundary (or each
+  other) are feature curves. The result replaces `mesh` (tensors filled in; interface faces are
+  in `boundary_faces`, once, oriented outwards from the smaller subdomain index).
 
   Named parameters: `time_limit`, `max_iteration_number`, `convergence`, `freeze_bound`,
   `do_freeze`, `target_edge_length` (1.07, calibrated to the paper's density), `edge_length_ratio` (beta, 1.5), `relaxation_only`
@@ -339,11 +345,15 @@ Tetrahedral_mesh_3 tetrahedral_mesh_of(const Triangulation_3<GT, TDS, SLDS>& tr)
   indices of the feature edges, corner indices, and the dimension and index of every vertex. As
   after CGAL's `tetrahedral_isotropic_remeshing()`, the triangulation is no longer regular (nor
   Delaunay) afterwards, and it holds the cells of the complex only (the cells outside the domain
-  are dropped; the infinite cells close the domain's boundary). Complexes with internal interfaces
-  (facets in the complex between two cells in the complex) are not supported yet.
+  are dropped; the infinite cells close the domain's boundary).
 
-  \throws Invalid_input_error on an empty complex, internal interfaces, a non-SPD metric, or any
-  error of `LCT::optimize_tetrahedral_mesh()`
+  Complexes of several subdomains are supported: the facets in the complex between two cells in
+  the complex (the internal interfaces) are constrained like the outer boundary (their vertices
+  slide on them, no flip crosses them, each cell keeps its subdomain), and the edges where three
+  or more patches meet are feature curves.
+
+  \throws Invalid_input_error on an empty complex, a non-SPD metric, or any error of
+  `LCT::optimize_tetrahedral_mesh()`
 */
 template <typename C3T3, typename MeshDomain, typename MetricField, typename CGAL_NP_TEMPLATE_PARAMETERS>
 std::enable_if_t<LCT::internal::is_c3t3<C3T3>::value, Mesh_optimization_return_code>
@@ -398,13 +408,14 @@ lct_optimize_mesh_3(C3T3& c3t3, const MeshDomain& /* domain */, const MetricFiel
   std::vector<Eigen::Vector3d> bp;
   std::vector<std::array<int, 3>> bf;
   std::vector<Surface_patch_index> bf_patch;
+  std::size_t outer_facets = 0;
   for(auto f = c3t3.facets_in_complex_begin(); f != c3t3.facets_in_complex_end(); ++f) {
     const auto c = f->first;
     const int i = f->second;
     const auto n = c->neighbor(i);
     const bool in0 = c3t3.is_in_complex(c), in1 = c3t3.is_in_complex(n);
-    if(in0 && in1) throw LCT::Invalid_input_error("lct_optimize_mesh_3: complexes with internal interfaces are not supported yet");
     if(!in0 && !in1) continue; // a facet of the complex not bounding any cell of it
+    if(!in0 || !in1) ++outer_facets; // else an internal interface
     std::array<int, 3> g;
     for(int k = 0; k < 3; ++k) {
       const int v = vid(c->vertex((i + 1 + k) % 4));
@@ -417,15 +428,19 @@ lct_optimize_mesh_3(C3T3& c3t3, const MeshDomain& /* domain */, const MetricFiel
   // every face of one tetrahedron must be a facet of the complex (no hole in the boundary)
   {
     const auto faces = LCT::internal::boundary_faces_of(pts, tets);
-    if(faces.size() != bf.size())
+    if(faces.size() != outer_facets)
       throw LCT::Invalid_input_error("lct_optimize_mesh_3: " + std::to_string(faces.size()) + " boundary faces of the cells in complex, but " +
-                                std::to_string(bf.size()) + " boundary facets in the complex");
+                                std::to_string(outer_facets) + " boundary facets in the complex");
   }
-  // orient the boundary facets outwards (as the soup of the cells' boundary faces)
+  // orient the boundary facets outwards (as the soup of the cells' boundary faces); a facet
+  // between two cells outwards from the cell of the smaller subdomain key
   {
     std::unordered_map<LCT::internal::Tet_face_key, int, LCT::internal::Tet_face_hash> of;
     for(std::size_t t = 0; t < tets.size(); ++t)
-      for(int k = 0; k < 4; ++k) of[LCT::internal::Tet_face_key(tets[t][(k + 1) % 4], tets[t][(k + 2) % 4], tets[t][(k + 3) % 4])] = int(4 * t + k);
+      for(int k = 0; k < 4; ++k) {
+        const auto r = of.emplace(LCT::internal::Tet_face_key(tets[t][(k + 1) % 4], tets[t][(k + 2) % 4], tets[t][(k + 3) % 4]), int(4 * t + k));
+        if(!r.second && subdomain[t] < subdomain[r.first->second / 4]) r.first->second = int(4 * t + k);
+      }
     for(auto& g : bf) {
       const int x = bmap[g[0]], y = bmap[g[1]], z = bmap[g[2]];
       const int tk = of.at(LCT::internal::Tet_face_key(x, y, z));
@@ -460,7 +475,7 @@ lct_optimize_mesh_3(C3T3& c3t3, const MeshDomain& /* domain */, const MetricFiel
     fixed[compact[it->second]] = 1;
     corner_of[compact[it->second]] = c3t3.corner_index(v);
   }
-  const LCT::internal::Volume_boundary_3 b = LCT::internal::build_volume_boundary(bp, bf, feature_angle, features, fixed);
+  const LCT::internal::Volume_boundary_3 b = LCT::internal::build_volume_boundary(bp, bf, feature_angle, features, fixed, true);
   // our patch -> the complex's patch, our curve -> the complex's curve (if it is one)
   std::map<int, Surface_patch_index> patch_of;
   for(std::size_t f = 0; f < bf.size(); ++f) patch_of[b.face_patch[f]] = bf_patch[f];
@@ -567,9 +582,11 @@ lct_optimize_mesh_3(C3T3& c3t3, const MeshDomain& /* domain */, const MetricFiel
   points with Delaunay predicates), and when the bases have them, cells keep their subdomain
   index and vertices get their dimension (3 interior, 2 surface, 1 feature curve, 0 corner).
 
-  \throws Invalid_input_error if the triangulation is not 3-dimensional, has no domain cell, has
-  neighbouring cells of two subdomains (internal interfaces are not supported yet), or on any
-  error of `LCT::optimize_tetrahedral_mesh()`
+  Neighbouring cells of two subdomains are separated by an internal interface that is
+  constrained like the outer boundary (see `lct_optimize_mesh_3()` on a complex).
+
+  \throws Invalid_input_error if the triangulation is not 3-dimensional, has no domain cell, or on
+  any error of `LCT::optimize_tetrahedral_mesh()`
 */
 template <typename GT, typename TDS, typename SLDS, typename MetricField, typename CGAL_NP_TEMPLATE_PARAMETERS>
 Mesh_optimization_return_code lct_optimize_mesh_3(Triangulation_3<GT, TDS, SLDS>& tr, const MetricField& metric,

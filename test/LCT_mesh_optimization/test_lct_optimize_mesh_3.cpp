@@ -11,6 +11,7 @@
 #include <CGAL/Mesh_complex_3_in_triangulation_3.h>
 #include <CGAL/Mesh_criteria_3.h>
 #include <CGAL/Polyhedral_mesh_domain_with_features_3.h>
+#include <CGAL/Labeled_mesh_domain_3.h>
 #include <CGAL/make_mesh_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <gtest/gtest.h>
@@ -256,7 +257,7 @@ TEST(LctOptimizeMesh3_, OnConvertToTriangulation3KeepsSubdomainsAndDropsOutsideC
     EXPECT_TRUE(t2.tds().is_valid());
     EXPECT_NEAR(volume, inside_volume, 0.02 * inside_volume); // the boundary moves within the tolerance
   }
-  // two subdomains sharing a face: refused with a message
+  // two subdomains sharing a face: the face is an internal interface, kept with both subdomains
   CGAL::LCT::Tetrahedral_mesh_3 two;
   two.points = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, 1),
                 Eigen::Vector3d(1, 1, 1)};
@@ -264,10 +265,127 @@ TEST(LctOptimizeMesh3_, OnConvertToTriangulation3KeepsSubdomainsAndDropsOutsideC
   for(auto& t : two.tetrahedra)
     if(CGAL::LCT::internal::signed_volume<3>({{two.points[t[0]], two.points[t[1]], two.points[t[2]], two.points[t[3]]}}) < 0) std::swap(t[2], t[3]);
   two.subdomains = {1, 2};
-  try {
-    CGAL::LCT::optimize_tetrahedral_mesh(two, metric);
-    ADD_FAILURE() << "an internal interface accepted";
-  } catch(const CGAL::LCT::Invalid_input_error& e) {
-    EXPECT_NE(std::string(e.what()).find("internal interfaces"), std::string::npos) << e.what();
+  CGAL::LCT::optimize_tetrahedral_mesh(two, metric);
+  double v[3] = {0., 0., 0.};
+  for(std::size_t t = 0; t < two.tetrahedra.size(); ++t) {
+    const auto& T = two.tetrahedra[t];
+    v[two.subdomains[t]] += CGAL::LCT::internal::signed_volume<3>({{two.points[T[0]], two.points[T[1]], two.points[T[2]], two.points[T[3]]}});
   }
+  EXPECT_NEAR(v[1], 1. / 6, 1e-12);
+  EXPECT_NEAR(v[2], 1. / 3, 1e-12);
+  // the reported faces: the outer ones and those between the two subdomains, once each
+  std::map<std::array<int, 3>, std::vector<int>> face_tets;
+  for(std::size_t t = 0; t < two.tetrahedra.size(); ++t)
+    for(int k = 0; k < 4; ++k) {
+      const auto& T = two.tetrahedra[t];
+      std::array<int, 3> f = {{T[(k + 1) % 4], T[(k + 2) % 4], T[(k + 3) % 4]}};
+      std::sort(f.begin(), f.end());
+      face_tets[f].push_back(two.subdomains[t]);
+    }
+  std::size_t expected = 0, between = 0;
+  for(const auto& kv : face_tets) {
+    expected += kv.second.size() == 1 || kv.second[0] != kv.second[1];
+    between += kv.second.size() == 2 && kv.second[0] != kv.second[1];
+  }
+  EXPECT_GE(between, 1u);
+  EXPECT_EQ(two.boundary_faces.size(), expected);
+}
+
+namespace {
+typedef CGAL::Labeled_mesh_domain_3<K> Labeled_domain;
+typedef CGAL::Mesh_triangulation_3<Labeled_domain, CGAL::Default, CGAL::Sequential_tag>::type Labeled_tr;
+typedef CGAL::Mesh_complex_3_in_triangulation_3<Labeled_tr> Labeled_c3t3;
+
+// the facets of a complex between a cell in it and one outside (outer) or between two cells in it
+// (interface), as triangles
+template <typename C3T3>
+void complex_facets(const C3T3& c3t3, std::vector<Eigen::Vector3d>& pts, std::vector<std::array<int, 3>>& outer,
+                    std::vector<std::array<int, 3>>& interface)
+{
+  std::map<typename C3T3::Triangulation::Vertex_handle, int> id;
+  pts.clear(); outer.clear(); interface.clear();
+  for(auto f = c3t3.facets_in_complex_begin(); f != c3t3.facets_in_complex_end(); ++f) {
+    std::array<int, 3> t;
+    for(int k = 0; k < 3; ++k) {
+      const auto v = f->first->vertex((f->second + 1 + k) % 4);
+      auto it = id.find(v);
+      if(it == id.end()) {
+        const auto& p = v->point();
+        pts.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+        it = id.emplace(v, int(pts.size()) - 1).first;
+      }
+      t[k] = it->second;
+    }
+    const bool both = c3t3.is_in_complex(f->first) && c3t3.is_in_complex(f->first->neighbor(f->second));
+    (both ? interface : outer).push_back(t);
+  }
+}
+} // namespace
+
+// make_mesh_3 on a ball cut by the plane x = 0.1 into two subdomains: lct_optimize_mesh_3 keeps
+// the interface disk (its vertices on the input interface, no cell crossing it), the boundary
+// sphere, the subdomain of every cell, and a valid complex, and improves the metric dihedrals.
+TEST(LctOptimizeMesh3_, ComplexWithTwoSubdomainsKeepsItsInterface)
+{
+  auto label = [](const K::Point_3& p) { return p.x() * p.x() + p.y() * p.y() + p.z() * p.z() < 1. ? (p.x() < 0.1 ? 1 : 2) : 0; };
+  const Labeled_domain domain(std::function<int(const K::Point_3&)>(label), K::Sphere_3(CGAL::ORIGIN, 4.), 1e-6);
+  const CGAL::Mesh_criteria_3<Labeled_tr> criteria(CGAL::parameters::facet_angle = 25, CGAL::parameters::facet_size = 0.25,
+                                                   CGAL::parameters::facet_distance = 0.02, CGAL::parameters::cell_radius_edge_ratio = 3,
+                                                   CGAL::parameters::cell_size = 0.25);
+  Labeled_c3t3 c3t3 = CGAL::make_mesh_3<Labeled_c3t3>(domain, criteria, CGAL::parameters::no_perturb(), CGAL::parameters::no_exude());
+  std::vector<Eigen::Vector3d> fp0, fp1;
+  std::vector<std::array<int, 3>> outer0, inter0, outer1, inter1;
+  complex_facets(c3t3, fp0, outer0, inter0);
+  ASSERT_GT(inter0.size(), 50u);
+  const CGAL::LCT::Tetrahedral_mesh_3 m0 = CGAL::LCT::tetrahedral_mesh_of(c3t3);
+  const CGAL::LCT::Uniform_metric_field<3> metric(Eigen::Vector3d(100., 25., 25.).asDiagonal().toDenseMatrix());
+  const auto q0 = CGAL::LCT::compute_quality_report_3(m0.points, m0.tetrahedra, metric);
+  auto subdomain_volumes = [](const CGAL::LCT::Tetrahedral_mesh_3& m) {
+    std::map<int, double> v;
+    for(std::size_t t = 0; t < m.tetrahedra.size(); ++t) {
+      const auto& T = m.tetrahedra[t];
+      v[m.subdomains[t]] += CGAL::LCT::internal::signed_volume<3>({{m.points[T[0]], m.points[T[1]], m.points[T[2]], m.points[T[3]]}});
+    }
+    return v;
+  };
+  const auto v0 = subdomain_volumes(m0);
+  ASSERT_EQ(v0.size(), 2u);
+
+  CGAL::lct_optimize_mesh_3(c3t3, domain, metric, CGAL::LCT::parameters::maximum_running_time(60.));
+  EXPECT_TRUE(c3t3.triangulation().tds().is_valid());
+  const CGAL::LCT::Tetrahedral_mesh_3 m1 = CGAL::LCT::tetrahedral_mesh_of(c3t3);
+  EXPECT_EQ(m1.tetrahedra.size(), c3t3.number_of_cells_in_complex());
+  const auto q1 = CGAL::LCT::compute_quality_report_3(m1.points, m1.tetrahedra, metric);
+  complex_facets(c3t3, fp1, outer1, inter1);
+  std::printf("two subdomains: make_mesh_3 %zu v, dihedral min/avg %.2f/%.2f, %zu slivers, %zu interface facets; "
+              "lct_optimize_mesh_3 %zu v, %.2f/%.2f, %zu slivers, %zu interface facets\n",
+              q0.vertices, q0.theta.min, q0.theta.avg, q0.slivers, inter0.size(), q1.vertices, q1.theta.min, q1.theta.avg,
+              q1.slivers, inter1.size());
+  EXPECT_EQ(q1.inverted, 0u);
+  EXPECT_EQ(q1.slivers, 0u);
+  EXPECT_GT(q1.theta.min, q0.theta.min);
+  EXPECT_GT(q1.theta.avg, q0.theta.avg);
+  EXPECT_GT(inter1.size(), 50u);
+  // the subdomains (boundary changes stay within the geometric tolerance)
+  const auto v1 = subdomain_volumes(m1);
+  ASSERT_EQ(v1.size(), 2u);
+  // (the sphere's chords move inwards, within the geometric tolerance of 3e-3 of the diagonal, 1%
+  // of the radius: about 1.5% of the volume; the interface is checked below)
+  for(const auto& kv : v0) EXPECT_NEAR(v1.at(kv.first), kv.second, 0.025 * kv.second) << "subdomain " << kv.first;
+  // facets in the complex are exactly the facets between two subdomains or on the boundary
+  std::size_t between = 0;
+  for(auto f = c3t3.triangulation().finite_facets_begin(); f != c3t3.triangulation().finite_facets_end(); ++f) {
+    const auto c = f->first, n = c->neighbor(f->second);
+    const bool differ = !(c3t3.subdomain_index(c) == c3t3.subdomain_index(n));
+    EXPECT_EQ(c3t3.is_in_complex(*f), differ);
+    between += differ && c3t3.is_in_complex(c) && c3t3.is_in_complex(n);
+  }
+  EXPECT_EQ(between, inter1.size());
+  // the vertices of interface (boundary) facets on the input interface (boundary)
+  const CGAL::LCT::internal::Reference_surface inter_ref(fp0, inter0), outer_ref(fp0, outer0);
+  double d_inter = 0., d_outer = 0.;
+  for(const auto& t : inter1) for(int v : t) d_inter = std::max(d_inter, (inter_ref.project(fp1[v]) - fp1[v]).norm());
+  for(const auto& t : outer1) for(int v : t) d_outer = std::max(d_outer, (outer_ref.project(fp1[v]) - fp1[v]).norm());
+  EXPECT_LE(d_inter, 2e-9 * std::sqrt(3.)) << "an interface vertex left the input interface";
+  EXPECT_LE(d_outer, 2e-9 * std::sqrt(3.)) << "a boundary vertex left the input boundary";
 }

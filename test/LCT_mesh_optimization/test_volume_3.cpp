@@ -501,3 +501,83 @@ TEST(Volume3_, ToolMeshesABoxAndRejectsBadInput)
   EXPECT_EQ(run_volume_tool("--initial " + out + "_bad.mesh"), 2);
   EXPECT_EQ(run_volume_tool("--frobnicate"), 2);
 }
+
+// Three subdomains of the unit cube (x < 1/2; x > 1/2, y < 1/2; x > 1/2, y > 1/2): their
+// interfaces are two half-planes and a quarter-plane meeting on the line x = y = 1/2, and they
+// meet the boundary along non-manifold edges. The whole pipeline (refinement, relaxation, flips,
+// sliver pass) must keep every interface in place, every tetrahedron in its subdomain, and report
+// the interface faces once.
+TEST(Volume3_, InternalInterfacesStayInPlaceThroughTheWholePipeline)
+{
+  const Tet_grid g = kuhn_grid(6, 0., 1);
+  CGAL::LCT::Tetrahedral_mesh_3 mesh;
+  mesh.points = g.pts;
+  mesh.tetrahedra = g.tets;
+  auto subdomain_at = [](const P3& c) { return c.x() < 0.5 ? 1 : (c.y() < 0.5 ? 2 : 3); };
+  for(const Tet& t : g.tets) mesh.subdomains.push_back(subdomain_at((g.pts[t[0]] + g.pts[t[1]] + g.pts[t[2]] + g.pts[t[3]]) / 4.));
+  const CGAL::LCT::Uniform_metric_field<3> metric(P3(400., 100., 100.).asDiagonal().toDenseMatrix());
+  const auto q0 = CGAL::LCT::compute_quality_report_3(mesh.points, mesh.tetrahedra, metric);
+  CGAL::LCT::optimize_tetrahedral_mesh(mesh, metric, CGAL::LCT::parameters::maximum_running_time(60.));
+  const auto q1 = CGAL::LCT::compute_quality_report_3(mesh.points, mesh.tetrahedra, metric);
+  std::printf("three subdomains: %zu -> %zu vertices, dihedral min/avg %.2f/%.2f -> %.2f/%.2f, slivers %zu\n", q0.vertices,
+              q1.vertices, q0.theta.min, q0.theta.avg, q1.theta.min, q1.theta.avg, q1.slivers);
+  EXPECT_GT(q1.vertices, 5 * q0.vertices); // refined
+  EXPECT_EQ(q1.inverted, 0u);
+  EXPECT_EQ(q1.slivers, 0u);
+  EXPECT_GT(q1.theta.avg, q0.theta.avg + 10.);
+  // every tetrahedron in its subdomain, the subdomains' volumes kept
+  double volume[4] = {0., 0., 0., 0.};
+  std::vector<int> mask(mesh.points.size(), 0);
+  std::map<std::array<int, 3>, std::vector<int>> face_tets;
+  ASSERT_EQ(mesh.subdomains.size(), mesh.tetrahedra.size());
+  for(std::size_t t = 0; t < mesh.tetrahedra.size(); ++t) {
+    const Tet& T = mesh.tetrahedra[t];
+    const int s = mesh.subdomains[t];
+    ASSERT_TRUE(s >= 1 && s <= 3);
+    const P3 c = (mesh.points[T[0]] + mesh.points[T[1]] + mesh.points[T[2]] + mesh.points[T[3]]) / 4.;
+    EXPECT_EQ(subdomain_at(c), s) << "tetrahedron " << t << " left its subdomain";
+    volume[s] += signed_volume<3>({{mesh.points[T[0]], mesh.points[T[1]], mesh.points[T[2]], mesh.points[T[3]]}});
+    for(int k = 0; k < 4; ++k) {
+      mask[T[k]] |= 1 << s;
+      std::array<int, 3> f = {{T[(k + 1) % 4], T[(k + 2) % 4], T[(k + 3) % 4]}};
+      std::sort(f.begin(), f.end());
+      face_tets[f].push_back(int(t));
+    }
+  }
+  EXPECT_NEAR(volume[1], 0.5, 1e-9);
+  EXPECT_NEAR(volume[2], 0.25, 1e-9);
+  EXPECT_NEAR(volume[3], 0.25, 1e-9);
+  // vertices on the interfaces lie on them; the junction line's vertices are curve vertices
+  std::size_t on_junction = 0, on_planes = 0;
+  for(std::size_t v = 0; v < mesh.points.size(); ++v) {
+    const P3& p = mesh.points[v];
+    const int m = mask[v];
+    if(m == (2 | 4) || m == (2 | 8)) EXPECT_NEAR(p.x(), 0.5, 1e-12) << "vertex " << v << " left the plane x = 1/2";
+    if(m == (4 | 8)) EXPECT_NEAR(p.y(), 0.5, 1e-12) << "vertex " << v << " left the plane y = 1/2";
+    if(m == (2 | 4 | 8)) {
+      EXPECT_NEAR(p.x(), 0.5, 1e-12);
+      EXPECT_NEAR(p.y(), 0.5, 1e-12);
+      if(p.z() > 1e-9 && p.z() < 1 - 1e-9) { EXPECT_EQ(mesh.dimensions[v], 1) << "junction vertex " << v; ++on_junction; }
+    } else if(m == (2 | 4) || m == (2 | 8) || m == (4 | 8)) {
+      const bool on_box = p.minCoeff() < 1e-9 || p.maxCoeff() > 1 - 1e-9;
+      if(!on_box) { EXPECT_EQ(mesh.dimensions[v], 2) << "interface vertex " << v; ++on_planes; }
+    }
+  }
+  EXPECT_GE(on_junction, 6u);
+  EXPECT_GT(on_planes, 50u);
+  // the reported faces: every face of one tetrahedron and every face between two subdomains, once
+  std::size_t outer = 0, between = 0;
+  for(const auto& kv : face_tets) {
+    if(kv.second.size() == 1) ++outer;
+    else if(mesh.subdomains[kv.second[0]] != mesh.subdomains[kv.second[1]]) ++between;
+  }
+  EXPECT_GT(between, 50u);
+  EXPECT_EQ(mesh.boundary_faces.size(), outer + between);
+  std::set<std::array<int, 3>> reported;
+  for(auto f : mesh.boundary_faces) {
+    std::sort(f.begin(), f.end());
+    EXPECT_TRUE(reported.insert(f).second) << "a face reported twice";
+    const auto& ts = face_tets.at(f);
+    EXPECT_TRUE(ts.size() == 1 || mesh.subdomains[ts[0]] != mesh.subdomains[ts[1]]);
+  }
+}

@@ -101,6 +101,50 @@ inline std::set<Edge_key> detect_feature_edges(const std::vector<Vec<3>>& p, con
   return out;
 }
 
+/// Chains feature edges into polylines (`curves`) between corners: vertices with other than two
+/// feature edges, or `fixed`; closed loops without a corner become one closed polyline each.
+/// `curve_of` receives the curve of every feature edge, `corner` the corner flags per vertex.
+inline void chain_feature_curves(const std::vector<Vec<3>>& p, const std::set<Edge_key>& features,
+                                 const std::vector<char>& fixed, std::vector<Polyline_curve_3>& curves,
+                                 std::map<Edge_key, int>& curve_of, std::vector<char>& corner)
+{
+  const int nv = int(p.size());
+  std::vector<std::vector<int>> fadj(nv);
+  for(const auto& e : features) {
+    if(e.first < 0 || e.second >= nv) throw Invalid_input_error("constrained edge with a vertex index out of range");
+    fadj[e.first].push_back(e.second);
+    fadj[e.second].push_back(e.first);
+  }
+  corner.assign(nv, 0);
+  for(int a = 0; a < nv; ++a)
+    if(!fadj[a].empty() && (fadj[a].size() != 2 || (a < int(fixed.size()) && fixed[a]))) corner[a] = 1;
+  curve_of.clear();
+  auto walk = [&](int start, int next) {
+    const int id = int(curves.size());
+    Polyline_curve_3 c;
+    c.pts.push_back(p[start]);
+    int prev = start, cur = next;
+    curve_of[edge_key(prev, cur)] = id;
+    c.pts.push_back(p[cur]);
+    while(!corner[cur] && cur != start) {
+      const int nx = fadj[cur][0] == prev ? fadj[cur][1] : fadj[cur][0];
+      prev = cur;
+      cur = nx;
+      if(curve_of.count(edge_key(prev, cur))) break;
+      curve_of[edge_key(prev, cur)] = id;
+      c.pts.push_back(p[cur]);
+    }
+    curves.push_back(c);
+  };
+  for(int a = 0; a < nv; ++a)
+    if(corner[a])
+      for(int b : fadj[a])
+        if(!curve_of.count(edge_key(a, b))) walk(a, b);
+  for(int a = 0; a < nv; ++a) // closed loops without a corner
+    for(int b : fadj[a])
+      if(!curve_of.count(edge_key(a, b))) walk(a, b);
+}
+
 /// Builds the surface working mesh. `features`: edges that are feature curves (border edges are
 /// added); `fixed`: vertices that may not move (corners). Feature edges are chained into curves
 /// between corners (vertices with other than two feature edges); vertices inside a chain slide
@@ -141,41 +185,9 @@ inline void build_surface_mesh(const std::vector<Vec<3>>& p, const std::vector<s
   for(int t = 0; t < int(f.size()); ++t)
     for(int i = 0; i < 3; ++i)
       if(m.n[t][i] < 0) features.insert(edge_key(m.v[t][next3(i)], m.v[t][prev3(i)]));
-  // chain the feature edges into curves
-  std::vector<std::vector<int>> fadj(nv);
-  for(const auto& e : features) {
-    if(e.first < 0 || e.second >= nv) throw Invalid_input_error("constrained edge with a vertex index out of range");
-    fadj[e.first].push_back(e.second);
-    fadj[e.second].push_back(e.first);
-  }
-  std::vector<char> corner(nv, 0);
-  for(int a = 0; a < nv; ++a)
-    if(!fadj[a].empty() && (fadj[a].size() != 2 || (a < int(fixed.size()) && fixed[a]))) corner[a] = 1;
+  std::vector<char> corner;
   std::map<Edge_key, int> curve_of;
-  auto walk = [&](int start, int next) {
-    const int id = int(m.segments.size());
-    Polyline_curve_3 c;
-    c.pts.push_back(p[start]);
-    int prev = start, cur = next;
-    curve_of[edge_key(prev, cur)] = id;
-    c.pts.push_back(p[cur]);
-    while(!corner[cur] && cur != start) {
-      const int nx = fadj[cur][0] == prev ? fadj[cur][1] : fadj[cur][0];
-      prev = cur;
-      cur = nx;
-      if(curve_of.count(edge_key(prev, cur))) break;
-      curve_of[edge_key(prev, cur)] = id;
-      c.pts.push_back(p[cur]);
-    }
-    m.segments.push_back(c);
-  };
-  for(int a = 0; a < nv; ++a)
-    if(corner[a])
-      for(int b : fadj[a])
-        if(!curve_of.count(edge_key(a, b))) walk(a, b);
-  for(int a = 0; a < nv; ++a) // closed loops without a corner
-    for(int b : fadj[a])
-      if(!curve_of.count(edge_key(a, b))) walk(a, b);
+  chain_feature_curves(p, features, fixed, m.segments, curve_of, corner);
   for(int t = 0; t < int(f.size()); ++t)
     for(int i = 0; i < 3; ++i) {
       const auto it = curve_of.find(edge_key(m.v[t][next3(i)], m.v[t][prev3(i)]));

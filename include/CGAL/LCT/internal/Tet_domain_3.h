@@ -61,8 +61,34 @@ inline std::vector<std::array<int, 3>> boundary_faces_of(const std::vector<Vec<3
   return out;
 }
 
+/// The faces between two tetrahedra of different subdomains, each once, oriented outwards from
+/// the tetrahedron of the smaller subdomain index (so that an interface between the same two
+/// subdomains is consistently oriented)
+inline std::vector<std::array<int, 3>> interface_faces_of(const std::vector<Vec<3>>& pts, const std::vector<std::array<int, 4>>& tets,
+                                                          const std::vector<int>& tet_subdomain)
+{
+  std::vector<std::array<int, 3>> out;
+  if(tet_subdomain.empty()) return out;
+  std::unordered_map<Tet_face_key, int, Tet_face_hash> first; // -> 4 t + k
+  for(int t = 0; t < int(tets.size()); ++t)
+    for(int k = 0; k < 4; ++k) {
+      const auto r = first.emplace(Tet_face_key(tets[t][(k + 1) % 4], tets[t][(k + 2) % 4], tets[t][(k + 3) % 4]), 4 * t + k);
+      if(r.second) continue;
+      int u = r.first->second / 4, j = r.first->second % 4;
+      if(tet_subdomain[u] == tet_subdomain[t]) continue;
+      if(tet_subdomain[t] < tet_subdomain[u]) { u = t; j = k; }
+      std::array<int, 3> f = {{tets[u][(j + 1) % 4], tets[u][(j + 2) % 4], tets[u][(j + 3) % 4]}};
+      if(signed_volume<3>({{pts[f[0]], pts[f[1]], pts[f[2]], pts[tets[u][j]]}}) > 0) std::swap(f[1], f[2]);
+      out.push_back(f);
+    }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 /// The working mesh over points/tets whose boundary is `b`, where b.points[i] is mesh vertex
-/// `bmap[i]`. Vertices not on the boundary are interior. Tensors are left zero.
+/// `bmap[i]`. Vertices not on the boundary are interior. Tensors are left zero. A face of `b`
+/// is a face of one tetrahedron (the outer boundary) or of two (an internal interface, or any
+/// constrained internal face); every face between two subdomains must be a face of `b`.
 inline Tet_mesh_3 make_tet_mesh(const std::vector<Vec<3>>& pts, const std::vector<std::array<int, 4>>& tets,
                                 const std::vector<int>& tet_subdomain, const Volume_boundary_3& b,
                                 const std::vector<int>& bmap)
@@ -80,42 +106,36 @@ inline Tet_mesh_3 make_tet_mesh(const std::vector<Vec<3>>& pts, const std::vecto
     const int x = bmap[F[0]], y = bmap[F[1]], z = bmap[F[2]];
     int n = 0;
     for(int t : m.inc[x]) if(Tet_mesh_3::has(m.tet[t], y) && Tet_mesh_3::has(m.tet[t], z)) ++n;
-    if(n != 1)
-      throw Invalid_input_error("boundary triangle " + std::to_string(f + 1) +
-                                (n == 0 ? " is not a face of the tetrahedral mesh" : " is an interior face of the tetrahedral mesh"));
-    m.boundary_face[Tet_face_key(x, y, z)] = b.face_patch[f];
+    if(n == 0) throw Invalid_input_error("boundary triangle " + std::to_string(f + 1) + " is not a face of the tetrahedral mesh");
+    if(!m.boundary_face.emplace(Tet_face_key(x, y, z), b.face_patch[f]).second)
+      throw Invalid_input_error("boundary triangle " + std::to_string(f + 1) + " is given twice");
   }
   for(const auto& e : b.edge_curve) m.feature_edge[tet_edge_key(bmap[e.first.first], bmap[e.first.second])] = e.second;
   // every face of one tetrahedron must be a boundary face
   for(const auto& F : boundary_faces_of(pts, tets))
     if(m.face_patch(F[0], F[1], F[2]) < 0)
       throw Invalid_input_error("the tetrahedral mesh has a boundary face that is not on the boundary surface");
+  // and every face between two subdomains (the flips and collapses would smear the interface)
+  for(const auto& F : interface_faces_of(pts, tets, tet_subdomain))
+    if(m.face_patch(F[0], F[1], F[2]) < 0)
+      throw Invalid_input_error("the tetrahedral mesh has a face between two subdomains that is not on the boundary surface");
   return m;
 }
 
-/// From a tetrahedron soup: the boundary surface is its boundary faces
+/// From a tetrahedron soup: the boundary surface is its boundary faces and the faces between two
+/// subdomains (internal interfaces)
 inline Tet_mesh_3 tet_mesh_from_tetrahedra(const std::vector<Vec<3>>& pts, const std::vector<std::array<int, 4>>& tets,
                                            const std::vector<int>& tet_subdomain, double feature_angle_deg,
                                            Volume_boundary_3& b)
 {
   validate_tetrahedra(pts, tets);
-  if(!tet_subdomain.empty()) {
-    if(tet_subdomain.size() != tets.size())
-      throw Invalid_input_error(std::to_string(tet_subdomain.size()) + " subdomain indices for " + std::to_string(tets.size()) +
-                                " tetrahedra");
-    // the flips and collapses would move an interface between subdomains: refuse, do not smear it
-    std::unordered_map<Tet_face_key, int, Tet_face_hash> first;
-    for(int t = 0; t < int(tets.size()); ++t)
-      for(int k = 0; k < 4; ++k) {
-        const auto r = first.emplace(Tet_face_key(tets[t][(k + 1) % 4], tets[t][(k + 2) % 4], tets[t][(k + 3) % 4]), t);
-        if(!r.second && tet_subdomain[r.first->second] != tet_subdomain[t])
-          throw Invalid_input_error("tetrahedra " + std::to_string(r.first->second + 1) + " and " + std::to_string(t + 1) +
-                                    " of subdomains " + std::to_string(tet_subdomain[r.first->second]) + " and " +
-                                    std::to_string(tet_subdomain[t]) +
-                                    " share a face: meshes with internal interfaces between subdomains are not supported yet");
-      }
-  }
-  const auto faces = boundary_faces_of(pts, tets);
+  if(!tet_subdomain.empty() && tet_subdomain.size() != tets.size())
+    throw Invalid_input_error(std::to_string(tet_subdomain.size()) + " subdomain indices for " + std::to_string(tets.size()) +
+                              " tetrahedra");
+  // the outer boundary, then the interfaces between subdomains
+  auto faces = boundary_faces_of(pts, tets);
+  const auto interfaces = interface_faces_of(pts, tets, tet_subdomain);
+  faces.insert(faces.end(), interfaces.begin(), interfaces.end());
   std::vector<int> compact(pts.size(), -1), bmap;
   std::vector<Vec<3>> bp;
   std::vector<std::array<int, 3>> bf;
@@ -127,7 +147,7 @@ inline Tet_mesh_3 tet_mesh_from_tetrahedra(const std::vector<Vec<3>>& pts, const
     }
     bf.push_back(g);
   }
-  b = build_volume_boundary(bp, bf, feature_angle_deg);
+  b = build_volume_boundary(bp, bf, feature_angle_deg, {}, {}, true);
   return make_tet_mesh(pts, tets, tet_subdomain, b, bmap);
 }
 

@@ -171,6 +171,21 @@ public:
     const auto it = feature_edge.find(tet_edge_key(a, b));
     return it == feature_edge.end() ? -1 : it->second;
   }
+  /// the live tetrahedra with face (a, b, c): 1 on the outer boundary, 2 inside
+  int face_tet_count(int a, int b, int c) const
+  {
+    int n = 0;
+    for(int t : inc[a]) if(has(tet[t], b) && has(tet[t], c)) ++n;
+    return n;
+  }
+  /// the tetrahedron other than t across its face opposite T[k] (-1 on the outer boundary)
+  int opposite_tet(int t, int k) const
+  {
+    const Tet& T = tet[t];
+    const int a = T[(k + 1) % 4], b = T[(k + 2) % 4], c = T[(k + 3) % 4];
+    for(int u : inc[a]) if(u != t && has(tet[u], b) && has(tet[u], c)) return u;
+    return -1;
+  }
 
   /// The tetrahedra around edge (a, b) and the ring of their other vertices, ordered so that
   /// (a, b, ring[i], ring[i+1]) is the i-th tetrahedron, positively oriented. closed = false for a
@@ -269,14 +284,16 @@ public:
 
   /// Link condition for collapsing edge (a, b), with a virtual vertex at infinity joined to every
   /// boundary face: the common neighbours of a and b (and the common boundary edges' far ends)
-  /// must be exactly the vertices (edges) of the link of the edge.
+  /// must be exactly the vertices (edges) of the link of the edge. The same holds in the complex
+  /// of the constrained faces (outer boundary and internal interfaces) and in that of the feature
+  /// edges: the collapse may not pinch a surface or a curve.
   bool collapse_is_topologically_valid(int a, int b) const
   {
     std::vector<int> ring, ts;
     bool closed;
     if(!edge_ring(a, b, ring, ts, closed)) return false;
-    const bool ab_boundary = !closed;
-    if(is_boundary_vertex(a) && is_boundary_vertex(b) && !ab_boundary) return false; // would pinch
+    // an edge between two constrained vertices that is not on a constrained face would pinch
+    if(is_boundary_vertex(a) && is_boundary_vertex(b) && edge_patch(a, b) < 0) return false;
     std::vector<int> na, nb;
     neighbors(a, na);
     neighbors(b, nb);
@@ -302,14 +319,22 @@ public:
         if(!abxy) return false;
       }
     }
-    // edges to the infinite vertex: boundary edges (a, x) and (b, x) with x common must come from
-    // a boundary face (a, b, x)
+    // edges to the infinite vertex (the link condition of the constrained faces): constrained
+    // edges (a, x) and (b, x) with x common must come from a constrained face (a, b, x); feature
+    // edges (a, x) and (b, x) may not merge
     if(is_boundary_vertex(a) && is_boundary_vertex(b)) {
       for(int x : na) {
         if(x == b || !is_boundary_vertex(x)) continue;
         if(std::find(nb.begin(), nb.end(), x) == nb.end()) continue;
+        if(edge_curve(a, x) >= 0 && edge_curve(b, x) >= 0) return false;
         if(edge_patch(a, x) < 0 || edge_patch(b, x) < 0) continue;
         if(face_patch(a, b, x) < 0) return false;
+      }
+      // two constrained faces (a, x, y) and (b, x, y) of one tetrahedron would merge
+      for(int t : ts) {
+        int o[2], n = 0;
+        for(int x : tet[t]) if(x != a && x != b) o[n++] = x;
+        if(face_patch(a, o[0], o[1]) >= 0 && face_patch(b, o[0], o[1]) >= 0) return false;
       }
     }
     return true;
@@ -367,7 +392,8 @@ public:
   }
   std::vector<int> last_added; ///< the tetrahedra created by the last replace()
 
-  /// compacts into arrays (0-based); boundary faces oriented outwards, with their patch
+  /// compacts into arrays (0-based); boundary faces oriented outwards, with their patch (faces of
+  /// an internal interface once, oriented outwards from the smaller subdomain index)
   void export_arrays(std::vector<Point>& pts, std::vector<Tet>& tets, std::vector<int>* tet_sub = nullptr,
                      std::vector<std::array<int, 3>>* faces = nullptr, std::vector<int>* face_patch_out = nullptr,
                      std::vector<Tensor>* tensors = nullptr, std::vector<int>* old_index = nullptr) const
@@ -396,6 +422,10 @@ public:
         for(int k = 0; k < 4; ++k) {
           const int p = face_patch(T[(k + 1) % 4], T[(k + 2) % 4], T[(k + 3) % 4]);
           if(p < 0) continue;
+          // an internal constrained face once: from the tetrahedron of the smaller subdomain
+          // index (of the smaller id on a tie)
+          const int u = opposite_tet(t, k);
+          if(u >= 0 && (subdomain[u] < subdomain[t] || (subdomain[u] == subdomain[t] && u < t))) continue;
           // outward: (x, y, z) with the opposite vertex on the negative side
           std::array<int, 3> f = {{T[(k + 1) % 4], T[(k + 2) % 4], T[(k + 3) % 4]}};
           if(signed_volume<3>({{point[f[0]], point[f[1]], point[f[2]], point[T[k]]}}) > 0) std::swap(f[1], f[2]);

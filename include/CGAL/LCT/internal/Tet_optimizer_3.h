@@ -320,6 +320,9 @@ public:
     if(!m.edge_ring(a, b, m_ring, m_ring_tets, closed)) return false;
     const int n = int(m_ring.size());
     if(n < 3 || n > m_to.max_ring) return false;
+    // never through a constrained face (an internal interface): the faces (a, b, ring[i]) inside
+    for(int i = closed ? 0 : 1; i < (closed ? n : n - 1); ++i)
+      if(m.face_patch(a, b, m_ring[i]) >= 0) return false;
     if(!closed) {
       // boundary 2-2 flip: two tetrahedra, the two boundary faces coplanar on one patch
       if(n != 3) return false;
@@ -707,7 +710,12 @@ public:
     int bf[4], nb = 0, patch = -1;
     for(int k = 0; k < 4; ++k) {
       const int p = m.face_patch(T[(k + 1) % 4], T[(k + 2) % 4], T[(k + 3) % 4]);
-      if(p >= 0) { bf[nb++] = k; if(patch >= 0 && p != patch) return false; patch = p; }
+      if(p >= 0) {
+        if(m.opposite_tet(t, k) >= 0) return false; // an internal interface face
+        bf[nb++] = k;
+        if(patch >= 0 && p != patch) return false;
+        patch = p;
+      }
       if(m.kind[T[k]] == TET_INTERIOR) return false;
     }
     if(nb != 2) return false;

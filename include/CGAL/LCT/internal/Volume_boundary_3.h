@@ -48,23 +48,118 @@ struct Volume_boundary_3
   double distance(int k, int r, const Vec<3>& p) const { return (project(k, r, p) - p).norm(); }
 };
 
+/// the bounding box, the AABB tree of every patch (b.faces, b.face_patch set)
+inline void finish_volume_boundary(Volume_boundary_3& b, int n_patches)
+{
+  std::vector<std::vector<std::array<int, 3>>> pf(n_patches);
+  for(std::size_t t = 0; t < b.faces.size(); ++t) pf[b.face_patch[t]].push_back(b.faces[t]);
+  for(auto& faces : pf) b.patches.push_back(std::make_shared<Reference_surface>(b.points, faces));
+  b.lo = b.hi = b.points[0];
+  for(const auto& x : b.points) { b.lo = b.lo.cwiseMin(x); b.hi = b.hi.cwiseMax(x); }
+}
+
+/// The boundary of a complex with internal interfaces: the outer faces and the interface faces
+/// between subdomains, a surface with non-manifold edges (three or more triangles: where an
+/// interface meets the outer boundary or another interface), which are feature edges. Interface
+/// faces may have either orientation: the sharp-edge test compares the normals of two triangles
+/// as seen from their common edge. A vertex on two patches without a feature edge is a corner.
+inline Volume_boundary_3 build_volume_complex_boundary(const std::vector<Vec<3>>& p, const std::vector<std::array<int, 3>>& f,
+                                                       const std::map<Edge_key, std::vector<int>>& edge_faces,
+                                                       double feature_angle_deg, const std::set<Edge_key>& extra_features,
+                                                       const std::vector<char>& fixed)
+{
+  Volume_boundary_3 b;
+  b.points = p;
+  b.faces = f;
+  const int nf = int(f.size()), nv = int(p.size());
+  auto normal = [&](int t) { return Vec<3>((p[f[t][1]] - p[f[t][0]]).cross(p[f[t][2]] - p[f[t][0]]).normalized()); };
+  // does face t run along edge (a, b) from a to b?
+  auto forward = [&](int t, int a, int c) {
+    for(int k = 0; k < 3; ++k) if(f[t][k] == a && f[t][(k + 1) % 3] == c) return true;
+    return false;
+  };
+  const double cos_bound = std::cos(feature_angle_deg * M_PI / 180.);
+  std::set<Edge_key> features, non_manifold;
+  for(const auto& kv : edge_faces) {
+    if(kv.second.size() > 2) { non_manifold.insert(kv.first); continue; }
+    if(!(feature_angle_deg > 0 && feature_angle_deg < 180)) continue;
+    const int t0 = kv.second[0], t1 = kv.second[1];
+    // consistently oriented across the edge: the two triangles run along it in opposite directions
+    const bool same = forward(t0, kv.first.first, kv.first.second) != forward(t1, kv.first.first, kv.first.second);
+    if((same ? 1. : -1.) * normal(t0).dot(normal(t1)) <= cos_bound) features.insert(kv.first);
+  }
+  prune_dangling_feature_chains(features, non_manifold, 5);
+  features.insert(non_manifold.begin(), non_manifold.end());
+  features.insert(extra_features.begin(), extra_features.end());
+  std::map<Edge_key, int> curve_of;
+  std::vector<char> corner;
+  chain_feature_curves(p, features, fixed, b.curves, curve_of, corner);
+  // patches: faces connected across the edges of two triangles that are not features
+  std::vector<int> parent(nf);
+  std::iota(parent.begin(), parent.end(), 0);
+  std::function<int(int)> find = [&](int x) { while(parent[x] != x) x = parent[x] = parent[parent[x]]; return x; };
+  for(const auto& kv : edge_faces)
+    if(kv.second.size() == 2 && !curve_of.count(kv.first)) parent[find(kv.second[0])] = find(kv.second[1]);
+  std::map<int, int> patch_id;
+  b.face_patch.resize(nf);
+  for(int t = 0; t < nf; ++t) {
+    const int r = find(t);
+    if(!patch_id.count(r)) patch_id[r] = int(patch_id.size());
+    b.face_patch[t] = patch_id[r];
+  }
+  // vertex classes: on one curve (two feature edges of it), a corner, or on one patch
+  std::vector<std::vector<int>> curves_at(nv), patches_at(nv);
+  for(const auto& e : curve_of) {
+    curves_at[e.first.first].push_back(e.second);
+    curves_at[e.first.second].push_back(e.second);
+  }
+  for(int t = 0; t < nf; ++t)
+    for(int k = 0; k < 3; ++k) {
+      auto& l = patches_at[f[t][k]];
+      if(std::find(l.begin(), l.end(), b.face_patch[t]) == l.end()) l.push_back(b.face_patch[t]);
+    }
+  b.kind.assign(nv, TET_INTERIOR);
+  b.ref.assign(nv, -1);
+  for(int v = 0; v < nv; ++v) {
+    const bool is_fixed = v < int(fixed.size()) && fixed[v];
+    if(!curves_at[v].empty()) {
+      if(!is_fixed && curves_at[v].size() == 2 && curves_at[v][0] == curves_at[v][1]) { b.kind[v] = TET_CURVE; b.ref[v] = curves_at[v][0]; }
+      else b.kind[v] = TET_CORNER;
+    } else if(patches_at[v].size() > 1 || (is_fixed && !patches_at[v].empty())) {
+      b.kind[v] = TET_CORNER;
+    } else if(patches_at[v].size() == 1) {
+      b.kind[v] = TET_SURFACE;
+      b.ref[v] = patches_at[v][0];
+    }
+  }
+  b.edge_curve = curve_of;
+  finish_volume_boundary(b, int(patch_id.size()));
+  return b;
+}
+
 /// Builds the boundary from a closed, consistently oriented triangle surface. Sharp edges (normal
 /// angle above `feature_angle_deg`) and `extra_features` are feature curves; `fixed` vertices are
-/// corners.
+/// corners. With `internal_interfaces`, edges of three or more triangles are accepted (the outer
+/// boundary and the interfaces of a multi-domain complex, see build_volume_complex_boundary()).
 /// \throws Invalid_input_error on an empty, open, non-manifold or degenerate surface
 inline Volume_boundary_3 build_volume_boundary(const std::vector<Vec<3>>& p, const std::vector<std::array<int, 3>>& f,
                                                double feature_angle_deg, const std::set<Edge_key>& extra_features = {},
-                                               const std::vector<char>& fixed = {})
+                                               const std::vector<char>& fixed = {}, bool internal_interfaces = false)
 {
   validate_surface(p, f);
   {
-    std::map<Edge_key, int> count;
-    for(const auto& t : f)
-      for(int k = 0; k < 3; ++k) count[edge_key(t[k], t[(k + 1) % 3])]++;
-    for(const auto& kv : count)
-      if(kv.second == 1)
+    std::map<Edge_key, std::vector<int>> edge_faces;
+    for(int t = 0; t < int(f.size()); ++t)
+      for(int k = 0; k < 3; ++k) edge_faces[edge_key(f[t][k], f[t][(k + 1) % 3])].push_back(t);
+    bool non_manifold = false;
+    for(const auto& kv : edge_faces) {
+      if(kv.second.size() == 1)
         throw Invalid_input_error("the boundary surface is open: edge (" + std::to_string(kv.first.first + 1) + ", " +
                                   std::to_string(kv.first.second + 1) + ") has only one triangle; a volume needs a closed surface");
+      non_manifold = non_manifold || kv.second.size() > 2;
+    }
+    if(non_manifold && internal_interfaces)
+      return build_volume_complex_boundary(p, f, edge_faces, feature_angle_deg, extra_features, fixed);
   }
   Volume_boundary_3 b;
   b.points = p;
@@ -89,9 +184,6 @@ inline Volume_boundary_3 build_volume_boundary(const std::vector<Vec<3>>& p, con
     if(!patch_id.count(r)) patch_id[r] = int(patch_id.size());
     b.face_patch[t] = patch_id[r];
   }
-  std::vector<std::vector<std::array<int, 3>>> pf(patch_id.size());
-  for(int t = 0; t < nf; ++t) pf[b.face_patch[t]].push_back(f[t]);
-  for(auto& faces : pf) b.patches.push_back(std::make_shared<Reference_surface>(p, faces));
   // vertex classes
   const int nv = int(p.size());
   b.kind.assign(nv, TET_SURFACE);
@@ -106,8 +198,7 @@ inline Volume_boundary_3 build_volume_boundary(const std::vector<Vec<3>>& p, con
   for(int t = 0; t < nf; ++t)
     for(int i = 0; i < 3; ++i)
       if(m.eseg[t][i] >= 0) b.edge_curve[edge_key(f[t][(i + 1) % 3], f[t][(i + 2) % 3])] = m.eseg[t][i];
-  b.lo = b.hi = p[0];
-  for(const auto& x : p) { b.lo = b.lo.cwiseMin(x); b.hi = b.hi.cwiseMax(x); }
+  finish_volume_boundary(b, int(patch_id.size()));
   return b;
 }
 
