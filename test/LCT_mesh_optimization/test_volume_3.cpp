@@ -581,3 +581,45 @@ TEST(Volume3_, InternalInterfacesStayInPlaceThroughTheWholePipeline)
     EXPECT_TRUE(ts.size() == 1 || mesh.subdomains[ts[0]] != mesh.subdomains[ts[1]]);
   }
 }
+
+// the tool on a Medit file of three subdomains (Tetrahedra references): the relaxed mesh keeps
+// the references and writes the interface triangles once, with the outer ones
+TEST(Volume3_, ToolRelaxesAMeshWithSubdomainsFromAMeditFile)
+{
+  const Tet_grid g = kuhn_grid(4, 0., 1);
+  CGAL::LCT::IO::Medit_mesh in;
+  in.dimension = 3;
+  std::set<int> refs;
+  for(const auto& p : g.pts) in.vertices.push_back({{p[0], p[1], p[2]}});
+  for(const Tet& t : g.tets) {
+    const P3 c = (g.pts[t[0]] + g.pts[t[1]] + g.pts[t[2]] + g.pts[t[3]]) / 4.;
+    in.tetrahedra.push_back(t);
+    in.tetrahedron_refs.push_back(c.x() < 0.5 ? 7 : (c.y() < 0.5 ? 8 : 9));
+  }
+  const std::string file = ::testing::TempDir() + "lct_mesh_3_subdomains";
+  CGAL::LCT::IO::write_medit_mesh(file + ".mesh", in);
+  ASSERT_EQ(run_volume_tool("--initial " + file + ".mesh --metric fig14 --metric-scale 0.2 --no-refine --iterations 3 -o " +
+                            file + "_out.mesh"), 0);
+  const CGAL::LCT::IO::Medit_mesh out = CGAL::LCT::IO::read_medit_mesh(file + "_out.mesh");
+  EXPECT_EQ(out.vertices.size(), in.vertices.size());
+  std::map<std::array<int, 3>, std::vector<int>> face_refs;
+  for(std::size_t t = 0; t < out.tetrahedra.size(); ++t) {
+    refs.insert(out.tetrahedron_refs[t]);
+    for(int k = 0; k < 4; ++k) {
+      std::array<int, 3> f = {{out.tetrahedra[t][(k + 1) % 4], out.tetrahedra[t][(k + 2) % 4], out.tetrahedra[t][(k + 3) % 4]}};
+      std::sort(f.begin(), f.end());
+      face_refs[f].push_back(out.tetrahedron_refs[t]);
+    }
+  }
+  EXPECT_EQ(refs, (std::set<int>{7, 8, 9}));
+  std::size_t expected = 0;
+  for(const auto& kv : face_refs) expected += kv.second.size() == 1 || kv.second[0] != kv.second[1];
+  EXPECT_EQ(out.triangles.size(), expected);
+  for(std::size_t v = 0; v < out.vertices.size(); ++v) {
+    std::set<int> around;
+    for(std::size_t t = 0; t < out.tetrahedra.size(); ++t)
+      for(int x : out.tetrahedra[t]) if(x == int(v)) around.insert(out.tetrahedron_refs[t]);
+    if(around.count(7) && (around.count(8) || around.count(9))) EXPECT_NEAR(out.vertices[v][0], 0.5, 1e-12);
+    if(around.count(8) && around.count(9)) EXPECT_NEAR(out.vertices[v][1], 0.5, 1e-12);
+  }
+}
