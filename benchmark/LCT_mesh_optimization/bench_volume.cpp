@@ -8,7 +8,12 @@
 //    count kept (relaxation_only) of TetGen's and of CGAL's chain meshes.
 // Figures only; never a pass/fail test.
 //
-//   bench_volume [--case fig14|fig15|fig16] [--no-peers] [--data-dir DIR] [--dump DIR]
+// Case fig14-subdomains: the Fig. 14 box cut at x = 0.6 into two subdomains (a
+// Polyhedral_complex_mesh_domain_3 with its features), meshed by make_mesh_3 with an isotropic
+// size, then lct_optimize_mesh_3; the peer is CGAL's chain at about the same vertex count, and its
+// mesh relaxed by lct_optimize_mesh_3 with the vertex count kept.
+//
+//   bench_volume [--case fig14|fig15|fig16|fig14-subdomains] [--no-peers] [--data-dir DIR] [--dump DIR]
 // (--dump: the peers' meshes as DIR/<case>_tetgen.mesh, DIR/<case>_cgal_chain.mesh, to relax them
 // with lct_mesh_3 --initial ... --no-refine)
 
@@ -25,6 +30,8 @@
 #include <CGAL/Mesh_complex_3_in_triangulation_3.h>
 #include <CGAL/Mesh_criteria_3.h>
 #include <CGAL/Polyhedral_mesh_domain_with_features_3.h>
+#include <CGAL/Polyhedral_complex_mesh_domain_3.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/make_mesh_3.h>
 #include <CGAL/tetrahedral_remeshing.h>
 #include <boost/functional/hash.hpp>
@@ -44,6 +51,10 @@ typedef CGAL::Mesh_triangulation_3<Domain, CGAL::Default, CGAL::Sequential_tag>:
 typedef CGAL::Mesh_complex_3_in_triangulation_3<Mesh_tr, Domain::Corner_index, Domain::Curve_index> C3t3;
 typedef CGAL::Mesh_criteria_3<Mesh_tr> Criteria;
 typedef CGAL::Triangulation_3<Mesh_tr::Geom_traits, Mesh_tr::Triangulation_data_structure> Remeshing_tr;
+typedef CGAL::Mesh_polyhedron_3<K>::type Complex_polyhedron;
+typedef CGAL::Polyhedral_complex_mesh_domain_3<K> Complex_domain;
+typedef CGAL::Mesh_triangulation_3<Complex_domain, CGAL::Default, CGAL::Sequential_tag>::type Complex_tr;
+typedef CGAL::Mesh_complex_3_in_triangulation_3<Complex_tr, Complex_domain::Corner_index, Complex_domain::Curve_index> Complex_c3t3;
 
 namespace {
 
@@ -89,7 +100,8 @@ struct Metric_size
   const CGAL::LCT::paper::Any_metric_field_3* metric;
   double c;
   double operator()(const P3& p) const { return c * std::pow(metric->metric(p).determinant(), -1. / 6.); }
-  FT operator()(const K::Point_3& p, int, const Domain::Index&) const { return (*this)(P3(p.x(), p.y(), p.z())); }
+  template <typename Index>
+  FT operator()(const K::Point_3& p, int, const Index&) const { return (*this)(P3(p.x(), p.y(), p.z())); }
 };
 
 Row row_of(const std::string& name, const CGAL::LCT::Tetrahedral_mesh_3& m, const CGAL::LCT::paper::Any_metric_field_3& metric,
@@ -131,6 +143,100 @@ void relax_row(const std::string& name, CGAL::LCT::Tetrahedral_mesh_3 m, const C
   print(row_of(name, m, metric, t.time()));
 }
 
+// the faces of the box [lo, hi] (outwards) but its face x = lo.x (side 0) or x = hi.x (side 1)
+Complex_polyhedron box_without_x_face(const P3& lo, const P3& hi, int side)
+{
+  std::vector<P3> pts;
+  std::vector<std::array<int, 3>> tris;
+  CGAL::LCT::internal::box_surface(lo, hi, 1, pts, tris);
+  std::vector<K::Point_3> points;
+  std::vector<std::vector<std::size_t>> polys;
+  for(const auto& p : pts) points.emplace_back(p[0], p[1], p[2]);
+  for(const auto& t : tris) {
+    const double x = (pts[t[0]][0] + pts[t[1]][0] + pts[t[2]][0]) / 3.;
+    if(std::abs(x - (side ? hi[0] : lo[0])) < 1e-12) continue;
+    polys.push_back({std::size_t(t[0]), std::size_t(t[1]), std::size_t(t[2])});
+  }
+  Complex_polyhedron poly;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polys, poly);
+  return poly;
+}
+
+Row complex_row(const std::string& name, const Complex_c3t3& c3t3, const CGAL::LCT::paper::Any_metric_field_3& metric, double seconds)
+{
+  std::size_t interface = 0;
+  double off = 0.; // largest distance of an interface facet's vertex to the plane x = 0.6
+  for(auto f = c3t3.facets_in_complex_begin(); f != c3t3.facets_in_complex_end(); ++f)
+    if(c3t3.is_in_complex(f->first) && c3t3.is_in_complex(f->first->neighbor(f->second))) {
+      ++interface;
+      for(int k = 1; k < 4; ++k) off = std::max(off, std::abs(f->first->vertex((f->second + k) % 4)->point().x() - 0.6));
+    }
+  return row_of(name + " [" + std::to_string(interface) + " interface facets, off the plane " + sci(off) + "]",
+                CGAL::LCT::tetrahedral_mesh_of(c3t3), metric, seconds);
+}
+
+// Fig. 14's metric on its box cut at x = 0.6 (two subdomains), after make_mesh_3
+void subdomain_case(bool peers)
+{
+  const CGAL::LCT::paper::Any_metric_field_3 metric = CGAL::LCT::paper::named_metric_3("fig14");
+  const double xs = 0.6;
+  std::vector<Complex_polyhedron> patches = {box_without_x_face(P3(0.1, 0.1, 0.1), P3(xs, 1.1, 1.1), 1),
+                                             box_without_x_face(P3(xs, 0.1, 0.1), P3(1.1, 1.1, 1.1), 0)};
+  {
+    std::vector<K::Point_3> points = {{xs, 0.1, 0.1}, {xs, 1.1, 0.1}, {xs, 1.1, 1.1}, {xs, 0.1, 1.1}};
+    std::vector<std::vector<std::size_t>> polys = {{0, 1, 2}, {0, 2, 3}};
+    patches.emplace_back();
+    CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polys, patches.back());
+  }
+  // (subdomain on the side the faces' orientation makes positive, on the other side)
+  const std::vector<std::pair<int, int>> sides = {{1, 0}, {2, 0}, {1, 2}};
+  Complex_domain domain(patches.begin(), patches.end(), sides.begin(), sides.end());
+  domain.detect_features();
+  std::cout << "fig14-subdomains (box cut at x = 0.6, Polyhedral_complex_mesh_domain_3):\n";
+  auto criteria_of = [](const auto& size) {
+    return CGAL::Mesh_criteria_3<Complex_tr>(CGAL::parameters::edge_size = size, CGAL::parameters::facet_angle = 25,
+                                             CGAL::parameters::facet_size = size, CGAL::parameters::facet_distance = 0.003,
+                                             CGAL::parameters::cell_radius_edge_ratio = 3, CGAL::parameters::cell_size = size);
+  };
+  CGAL::Real_timer t;
+  t.start();
+  Complex_c3t3 c3t3 = CGAL::make_mesh_3<Complex_c3t3>(domain, criteria_of(0.1), CGAL::parameters::no_perturb(),
+                                                      CGAL::parameters::no_exude());
+  const double start_seconds = t.time();
+  print(complex_row("start: make_mesh_3 (size 0.1, no optimiser)", c3t3, metric, start_seconds));
+  t.reset();
+  t.start();
+  CGAL::lct_optimize_mesh_3(c3t3, domain, metric);
+  const Row lct = complex_row("LCT: lct_optimize_mesh_3 of it", c3t3, metric, t.time());
+  print(lct);
+  if(!peers) return;
+  Metric_size size{&metric, 1.};
+  Complex_c3t3 chain;
+  double mesh_seconds = 0.;
+  for(int attempt = 0; attempt < 4; ++attempt) {
+    CGAL::Real_timer mt;
+    mt.start();
+    chain = CGAL::make_mesh_3<Complex_c3t3>(domain, criteria_of(size), CGAL::parameters::no_perturb(), CGAL::parameters::no_exude());
+    mesh_seconds = mt.time();
+    const double ratio = double(chain.triangulation().number_of_vertices()) / double(lct.vertices);
+    if(std::abs(ratio - 1.) < 0.1) break;
+    size.c *= std::cbrt(ratio);
+  }
+  CGAL::Real_timer ot;
+  ot.start();
+  CGAL::odt_optimize_mesh_3(chain, domain, CGAL::parameters::time_limit = 30);
+  CGAL::perturb_mesh_3(chain, domain, CGAL::parameters::time_limit = 30);
+  CGAL::exude_mesh_3(chain, CGAL::parameters::time_limit = 30);
+  const Row chain_row = complex_row("CGAL make_mesh_3 (size " + fmt(size.c, 2) + " det(M)^(-1/6)) + odt + perturb + exude", chain,
+                                    metric, mesh_seconds + ot.time());
+  print(chain_row);
+  print_ratios("CGAL chain", lct, chain_row);
+  t.reset();
+  t.start();
+  CGAL::lct_optimize_mesh_3(chain, domain, metric, CGAL::LCT::parameters::relaxation_only(true));
+  print(complex_row("CGAL chain mesh + lct_optimize_mesh_3 relaxation (vertex count kept)", chain, metric, t.time()));
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -143,7 +249,7 @@ int main(int argc, char** argv)
     else if(a == "--no-peers") peers = false;
     else if(a == "--data-dir" && i + 1 < argc) data = argv[++i];
     else if(a == "--dump" && i + 1 < argc) dump = argv[++i];
-    else { std::cerr << "usage: bench_volume [--case fig14|fig15|fig16] [--no-peers] [--data-dir DIR] [--dump DIR]\n"; return 2; }
+    else { std::cerr << "usage: bench_volume [--case fig14|fig15|fig16|fig14-subdomains] [--no-peers] [--data-dir DIR] [--dump DIR]\n"; return 2; }
   }
   try {
     for(const std::string name : {"fig14", "fig15", "fig16"}) {
@@ -257,6 +363,7 @@ int main(int argc, char** argv)
       relax_row("TetGen mesh + LCT relaxation (vertex count kept)", tetgen_mesh, metric);
       relax_row("CGAL chain mesh + LCT relaxation (vertex count kept)", chain_mesh, metric);
     }
+    if(only.empty() || only == "fig14-subdomains") subdomain_case(peers);
   } catch(const std::exception& e) {
     std::cerr << "bench_volume: " << e.what() << "\n";
     return 1;
