@@ -184,33 +184,12 @@ public:
   double relaxation_sweep()
   {
     Tet_mesh_3& m = m_mesh;
-    if(m_last.size() < m.point.size()) m_last.resize(m.point.size(), std::numeric_limits<double>::max());
-    m_order.clear();
-    for(int v = 0; v < int(m.point.size()); ++v)
-      if(m.vertex_alive[v] && m.kind[v] != TET_CORNER && (!m_opt.do_freeze || m_last[v] >= m_opt.freeze_bound))
-        m_order.push_back(v);
-    std::sort(m_order.begin(), m_order.end(), [&](int x, int y) { return m_last[x] > m_last[y]; });
-    m_moves.clear();
-    std::vector<int> wake;
-    for(int v : m_order) {
-      const double d = relax_vertex(v);
-      m_last[v] = d;
-      m_moves.push_back(d);
-      if(d >= m_to.flip_move_bound) m_moved.push_back(v);
-      if(m_opt.do_freeze && d >= m_opt.freeze_bound) wake.push_back(v);
-    }
-    if(m_opt.do_freeze)
-      for(int v : wake) {
-        m.neighbors(v, m_nbrs);
-        for(int x : m_nbrs) if(m_last[x] < m_opt.freeze_bound) m_last[x] = m_opt.freeze_bound;
-      }
     ++m_stats.relaxation_sweeps;
-    if(m_moves.empty()) return 0.;
-    const std::size_t k = std::max<std::size_t>(1, m_moves.size() / 500);
-    std::nth_element(m_moves.begin(), m_moves.begin() + (k - 1), m_moves.end(), std::greater<double>());
-    double s = 0.;
-    for(std::size_t i = 0; i < k; ++i) s += m_moves[i];
-    return s / double(k);
+    return internal::relaxation_sweep(
+      m.point.size(), m_opt.do_freeze, m_opt.freeze_bound, m_last, m_order, m_moves,
+      [&](int v) { return m.vertex_alive[v] && m.kind[v] != TET_CORNER; }, [&](int v) { return relax_vertex(v); },
+      [&](int v, double d) { if(d >= m_to.flip_move_bound) m_moved.push_back(v); },
+      [&](int v) -> const std::vector<int>& { m.neighbors(v, m_nbrs); return m_nbrs; });
   }
 
   void wake(int v)

@@ -262,36 +262,12 @@ public:
   double relaxation_sweep()
   {
     Mesh& m = m_mesh;
-    if(m_last_move.size() < m.point.size()) m_last_move.resize(m.point.size(), std::numeric_limits<double>::max());
-    m_order.clear();
-    for(int i = 0; i < int(m.point.size()); ++i)
-      if(m.vertex_alive(i) && m.kind[i] != CORNER_VERTEX &&
-         (!m_opt.do_freeze || m_last_move[i] >= m_opt.freeze_bound))
-        m_order.push_back(i);
-    std::sort(m_order.begin(), m_order.end(), [&](int x, int y) { return m_last_move[x] > m_last_move[y]; });
-    m_moves.clear();
-    std::vector<int> wake;
-    for(int a : m_order) {
-      const double d = relax_vertex(a);
-      m_last_move[a] = d;
-      m_moves.push_back(d);
-      if(d > 0) { m_moved.push_back(a); mark_changed(a); }
-      if(m_opt.do_freeze && d >= m_opt.freeze_bound) wake.push_back(a);
-    }
-    // neighbours of moved vertices are active again
-    if(m_opt.do_freeze)
-      for(int a : wake) {
-        m.neighbors(a, m_star, m_nbrs);
-        for(int b : m_nbrs)
-          if(m_last_move[b] < m_opt.freeze_bound) m_last_move[b] = m_opt.freeze_bound;
-      }
     ++m_stats.relaxation_sweeps;
-    if(m_moves.empty()) return 0.;
-    const std::size_t k = std::max<std::size_t>(1, m_moves.size() / 500);
-    std::nth_element(m_moves.begin(), m_moves.begin() + (k - 1), m_moves.end(), std::greater<double>());
-    double s = 0.;
-    for(std::size_t i = 0; i < k; ++i) s += m_moves[i];
-    return s / double(k);
+    return internal::relaxation_sweep(
+      m.point.size(), m_opt.do_freeze, m_opt.freeze_bound, m_last_move, m_order, m_moves,
+      [&](int a) { return m.vertex_alive(a) && m.kind[a] != CORNER_VERTEX; }, [&](int a) { return relax_vertex(a); },
+      [&](int a, double d) { if(d > 0) { m_moved.push_back(a); mark_changed(a); } },
+      [&](int a) -> const std::vector<int>& { m.neighbors(a, m_star, m_nbrs); return m_nbrs; });
   }
 
   void wake_vertex(int a)

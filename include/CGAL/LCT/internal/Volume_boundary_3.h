@@ -48,6 +48,24 @@ struct Volume_boundary_3
   double distance(int k, int r, const Vec<3>& p) const { return (project(k, r, p) - p).norm(); }
 };
 
+/// the classes of `nf` faces joined by the pairs `joins` (union-find), numbered 0, 1, ... in the
+/// order of their first face; returns their number
+inline int face_classes(int nf, const std::vector<std::pair<int, int>>& joins, std::vector<int>& face_class)
+{
+  std::vector<int> parent(nf);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int x) { while(parent[x] != x) x = parent[x] = parent[parent[x]]; return x; };
+  for(const auto& j : joins) parent[find(j.first)] = find(j.second);
+  std::map<int, int> id;
+  face_class.resize(nf);
+  for(int t = 0; t < nf; ++t) {
+    const int r = find(t);
+    if(!id.count(r)) id[r] = int(id.size());
+    face_class[t] = id[r];
+  }
+  return int(id.size());
+}
+
 /// the bounding box, the AABB tree of every patch (b.faces, b.face_patch set)
 inline void finish_volume_boundary(Volume_boundary_3& b, int n_patches)
 {
@@ -95,18 +113,10 @@ inline Volume_boundary_3 build_volume_complex_boundary(const std::vector<Vec<3>>
   std::vector<char> corner;
   chain_feature_curves(p, features, fixed, b.curves, curve_of, corner);
   // patches: faces connected across the edges of two triangles that are not features
-  std::vector<int> parent(nf);
-  std::iota(parent.begin(), parent.end(), 0);
-  std::function<int(int)> find = [&](int x) { while(parent[x] != x) x = parent[x] = parent[parent[x]]; return x; };
+  std::vector<std::pair<int, int>> joins;
   for(const auto& kv : edge_faces)
-    if(kv.second.size() == 2 && !curve_of.count(kv.first)) parent[find(kv.second[0])] = find(kv.second[1]);
-  std::map<int, int> patch_id;
-  b.face_patch.resize(nf);
-  for(int t = 0; t < nf; ++t) {
-    const int r = find(t);
-    if(!patch_id.count(r)) patch_id[r] = int(patch_id.size());
-    b.face_patch[t] = patch_id[r];
-  }
+    if(kv.second.size() == 2 && !curve_of.count(kv.first)) joins.emplace_back(kv.second[0], kv.second[1]);
+  const int n_patches = face_classes(nf, joins, b.face_patch);
   // vertex classes: on one curve (two feature edges of it), a corner, or on one patch
   std::vector<std::vector<int>> curves_at(nv), patches_at(nv);
   for(const auto& e : curve_of) {
@@ -133,7 +143,7 @@ inline Volume_boundary_3 build_volume_complex_boundary(const std::vector<Vec<3>>
     }
   }
   b.edge_curve = curve_of;
-  finish_volume_boundary(b, int(patch_id.size()));
+  finish_volume_boundary(b, n_patches);
   return b;
 }
 
@@ -171,19 +181,11 @@ inline Volume_boundary_3 build_volume_boundary(const std::vector<Vec<3>>& p, con
   b.curves = m.segments;
   // patches: faces connected across non-feature edges
   const int nf = int(f.size());
-  std::vector<int> parent(nf);
-  std::iota(parent.begin(), parent.end(), 0);
-  std::function<int(int)> find = [&](int x) { while(parent[x] != x) x = parent[x] = parent[parent[x]]; return x; };
+  std::vector<std::pair<int, int>> joins;
   for(int t = 0; t < nf; ++t)
     for(int i = 0; i < 3; ++i)
-      if(m.n[t][i] >= 0 && m.eseg[t][i] < 0) parent[find(t)] = find(m.n[t][i]);
-  std::map<int, int> patch_id;
-  b.face_patch.resize(nf);
-  for(int t = 0; t < nf; ++t) {
-    const int r = find(t);
-    if(!patch_id.count(r)) patch_id[r] = int(patch_id.size());
-    b.face_patch[t] = patch_id[r];
-  }
+      if(m.n[t][i] >= 0 && m.eseg[t][i] < 0) joins.emplace_back(t, m.n[t][i]);
+  const int n_patches = face_classes(nf, joins, b.face_patch);
   // vertex classes
   const int nv = int(p.size());
   b.kind.assign(nv, TET_SURFACE);
@@ -198,7 +200,7 @@ inline Volume_boundary_3 build_volume_boundary(const std::vector<Vec<3>>& p, con
   for(int t = 0; t < nf; ++t)
     for(int i = 0; i < 3; ++i)
       if(m.eseg[t][i] >= 0) b.edge_curve[edge_key(f[t][(i + 1) % 3], f[t][(i + 2) % 3])] = m.eseg[t][i];
-  finish_volume_boundary(b, int(patch_id.size()));
+  finish_volume_boundary(b, n_patches);
   return b;
 }
 

@@ -15,6 +15,9 @@
 #include <CGAL/LCT/internal/line_search.h>
 #include <CGAL/LCT/internal/metric_tensors.h>
 
+#include <algorithm>
+#include <functional>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -115,6 +118,43 @@ Vertex_update<D> relax_vertex(const Vec<D>& p0, const Mat<D>& M0, const std::vec
   const Vec<D> d = r.p - p0;
   r.metric_move = std::sqrt(std::max(0., d.dot(M0 * d)));
   return r;
+}
+
+/// One relaxation sweep of a driver (the triangle and the tetrahedral optimizers share it): the
+/// active vertices among 0 .. n-1 (`movable(v)` and, with freezing, a previous metric move of at
+/// least `freeze_bound`) in decreasing order of their previous move, each updated by `relax(v)`,
+/// which returns its metric move, then shown to `moved(v, move)`; with freezing, the neighbours
+/// (`neighbors(v)`, a vector of vertices) of the vertices that moved at least `freeze_bound`
+/// become active again. `order` receives the active vertices, `last` keeps the moves. Returns the
+/// convergence measure: the mean of the largest 1/500 moves.
+template <typename Movable, typename Relax, typename Moved, typename Neighbors>
+double relaxation_sweep(std::size_t n, bool do_freeze, double freeze_bound, std::vector<double>& last, std::vector<int>& order,
+                        std::vector<double>& moves, Movable movable, Relax relax, Moved moved, Neighbors neighbors)
+{
+  if(last.size() < n) last.resize(n, std::numeric_limits<double>::max());
+  order.clear();
+  for(int v = 0; v < int(n); ++v)
+    if(movable(v) && (!do_freeze || last[v] >= freeze_bound)) order.push_back(v);
+  std::sort(order.begin(), order.end(), [&](int x, int y) { return last[x] > last[y]; });
+  moves.clear();
+  std::vector<int> wake;
+  for(int v : order) {
+    const double d = relax(v);
+    last[v] = d;
+    moves.push_back(d);
+    moved(v, d);
+    if(do_freeze && d >= freeze_bound) wake.push_back(v);
+  }
+  if(do_freeze)
+    for(int v : wake)
+      for(int x : neighbors(v))
+        if(last[x] < freeze_bound) last[x] = freeze_bound;
+  if(moves.empty()) return 0.;
+  const std::size_t k = std::max<std::size_t>(1, moves.size() / 500);
+  std::nth_element(moves.begin(), moves.begin() + (k - 1), moves.end(), std::greater<double>());
+  double s = 0.;
+  for(std::size_t i = 0; i < k; ++i) s += moves[i];
+  return s / double(k);
 }
 
 } // namespace internal
