@@ -5,6 +5,7 @@
 #include <CGAL/Polygon_mesh_processing/anisotropic_remeshing.h>
 #include <CGAL/LCT/Curvature_metric_field_3.h>
 #include <CGAL/LCT/Quality_report_surface.h>
+#include <CGAL/LCT/IO/Surface_render.h>
 #include <CGAL/LCT/IO/Medit.h>
 #include <CGAL/LCT/IO/Surface_mesh_input.h>
 
@@ -51,6 +52,9 @@ static void usage(std::ostream& os)
         "  -o OUT                  output (.off, .obj, .ply, .stl or .mesh with feature Edges and Corners)\n"
         "  --report OUT.json       quality report (metric space) with the Hausdorff distance\n"
         "  --metric-out OUT.sol    metric tensors at the output vertices (m11 m12 m22 m13 m23 m33)\n"
+        "  --svg OUT.svg, --png OUT.png  picture of the result, triangles coloured by xi (blue 0 .. red 1),\n"
+        "                          feature edges in magenta (PNG through rsvg-convert; the SVG is kept)\n"
+        "  --view X,Y,Z            direction towards the camera of the picture (default 1,0.7,1.3)\n"
         "  --quiet                 no progress output\n";
 }
 
@@ -75,7 +79,8 @@ static bool ends_with(const std::string& s, const std::string& e)
 
 int main(int argc, char** argv)
 {
-  std::string reference_file, initial_file, out_file, report_file, sol_file;
+  std::string reference_file, initial_file, out_file, report_file, sol_file, svg_file, png_file;
+  Eigen::Vector3d view(1.0, 0.7, 1.3);
   std::size_t vertices = 0;
   double L = 1., beta = 1.3, angle = 60., tol = -1., time_limit = 0.;
   double convergence = 0.02, guard = 0.3, valence_tol = 1.0, min_q = 0.7;
@@ -112,6 +117,15 @@ int main(int argc, char** argv)
       else if(a == "-o") out_file = next();
       else if(a == "--report") report_file = next();
       else if(a == "--metric-out") sol_file = next();
+      else if(a == "--svg") svg_file = next();
+      else if(a == "--png") png_file = next();
+      else if(a == "--view") {
+        const std::string v = next();
+        std::size_t c1 = v.find(','), c2 = c1 == std::string::npos ? c1 : v.find(',', c1 + 1);
+        if(c2 == std::string::npos) throw Invalid_input_error("--view needs X,Y,Z");
+        view = Eigen::Vector3d(number(v.substr(0, c1)), number(v.substr(c1 + 1, c2 - c1 - 1)), number(v.substr(c2 + 1)));
+        if(!(view.norm() > 0)) throw Invalid_input_error("--view: a zero direction");
+      }
       else if(a == "--quiet") quiet = true;
       else if(a == "-h" || a == "--help") { usage(std::cout); return 0; }
       else throw Invalid_input_error("unknown option " + a);
@@ -162,6 +176,18 @@ int main(int argc, char** argv)
       const Eigen::Vector3d c = (p[t[0]] + p[t[1]] + p[t[2]]) / 3.;
       std::cout << "  worst triangle: xi " << r.xi.min << " at (" << c[0] << ", " << c[1] << ", " << c[2] << "); D_H reached at ("
                 << r.hausdorff_location[0] << ", " << r.hausdorff_location[1] << ", " << r.hausdorff_location[2] << ")\n";
+    }
+    if(!svg_file.empty() || !png_file.empty()) {
+      CGAL::LCT::IO::Surface_render_options ro;
+      ro.view = view;
+      ro.title = "xi (metric quality)";
+      std::vector<int> index(mesh.number_of_vertices() + mesh.number_of_removed_vertices(), -1); // as to_arrays()
+      int k = 0;
+      for(auto v : mesh.vertices()) index[v.idx()] = k++;
+      for(auto e : mesh.edges())
+        if(ecm[e]) ro.feature_edges.push_back({index[mesh.vertex(e, 0).idx()], index[mesh.vertex(e, 1).idx()]});
+      if(!svg_file.empty()) CGAL::LCT::IO::write_surface_svg(svg_file, p, f, r.triangle_xi, ro);
+      if(!png_file.empty()) CGAL::LCT::IO::write_surface_png(png_file, p, f, r.triangle_xi, ro);
     }
     if(!report_file.empty()) {
       std::ofstream os(report_file);

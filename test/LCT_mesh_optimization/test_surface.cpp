@@ -644,7 +644,7 @@ TEST(SurfaceRemeshing_, ToolRemeshesFertilitySmallAndRejectsBadFiles)
   const std::string data = std::string(LCT_SHARED_DATA_DIR) + "/meshes/";
   const std::string out = ::testing::TempDir() + "lct_surface_tool";
   ASSERT_EQ(run_surface_tool("--reference " + data + "fertility_small.off --vertices 2000 -o " + out + ".off --report " +
-                             out + ".json --metric-out " + out + ".sol"), 0);
+                             out + ".json --metric-out " + out + ".sol --svg " + out + ".svg --view 0,0,1"), 0);
   std::ifstream js(out + ".json");
   ASSERT_TRUE(js.good());
   const std::string s((std::istreambuf_iterator<char>(js)), std::istreambuf_iterator<char>());
@@ -661,6 +661,15 @@ TEST(SurfaceRemeshing_, ToolRemeshesFertilitySmallAndRejectsBadFiles)
   EXPECT_LT(value("hausdorff", ""), 0.02);
   EXPECT_TRUE(std::ifstream(out + ".off").good());
   EXPECT_TRUE(std::ifstream(out + ".sol").good());
+  {
+    std::ifstream svg(out + ".svg");
+    const std::string pic((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
+    EXPECT_NE(pic.find("<svg"), std::string::npos);
+    EXPECT_NE(pic.find("xi (metric quality)"), std::string::npos);
+    EXPECT_GT(std::count(pic.begin(), pic.end(), '\n'), 1000) << "about half of 4000 triangles drawn";
+  }
+  EXPECT_EQ(run_surface_tool("--reference " + data + "fertility_small.off --view 0,0"), 2);
+  EXPECT_EQ(run_surface_tool("--reference " + data + "fertility_small.off --view 0,0,0"), 2);
   // bad input: exit 2
   {
     std::ofstream bad(out + "_bad.off");
