@@ -623,3 +623,47 @@ TEST(Volume3_, ToolRelaxesAMeshWithSubdomainsFromAMeditFile)
     if(around.count(8) && around.count(9)) EXPECT_NEAR(out.vertices[v][1], 0.5, 1e-12);
   }
 }
+
+// A subdomain enclosed in another (the cube [1/3, 2/3]^3 inside the unit cube): its interface is a
+// closed manifold surface with sharp edges and corners, apart from the outer boundary; it stays in
+// place and the inner volume is kept exactly
+TEST(Volume3_, AnEnclosedSubdomainKeepsItsInterface)
+{
+  const Tet_grid g = kuhn_grid(6, 0., 1);
+  CGAL::LCT::Tetrahedral_mesh_3 mesh;
+  mesh.points = g.pts;
+  mesh.tetrahedra = g.tets;
+  auto inside = [](const P3& c) { return (c.array() > 1. / 3).all() && (c.array() < 2. / 3).all(); };
+  for(const Tet& t : g.tets) mesh.subdomains.push_back(inside((g.pts[t[0]] + g.pts[t[1]] + g.pts[t[2]] + g.pts[t[3]]) / 4.) ? 2 : 1);
+  const CGAL::LCT::Uniform_metric_field<3> metric(P3(400., 100., 100.).asDiagonal().toDenseMatrix());
+  CGAL::LCT::optimize_tetrahedral_mesh(mesh, metric, CGAL::LCT::parameters::maximum_running_time(60.));
+  const auto q = CGAL::LCT::compute_quality_report_3(mesh.points, mesh.tetrahedra, metric);
+  EXPECT_EQ(q.inverted, 0u);
+  EXPECT_EQ(q.slivers, 0u);
+  EXPECT_GT(q.vertices, 2000u);
+  double inner = 0.;
+  std::vector<int> mask(mesh.points.size(), 0);
+  for(std::size_t t = 0; t < mesh.tetrahedra.size(); ++t) {
+    const Tet& T = mesh.tetrahedra[t];
+    const P3 c = (mesh.points[T[0]] + mesh.points[T[1]] + mesh.points[T[2]] + mesh.points[T[3]]) / 4.;
+    EXPECT_EQ(inside(c) ? 2 : 1, mesh.subdomains[t]) << "tetrahedron " << t << " left its subdomain";
+    if(mesh.subdomains[t] == 2)
+      inner += signed_volume<3>({{mesh.points[T[0]], mesh.points[T[1]], mesh.points[T[2]], mesh.points[T[3]]}});
+    for(int v : T) mask[v] |= 1 << mesh.subdomains[t];
+  }
+  EXPECT_NEAR(inner, 1. / 27, 1e-9);
+  std::size_t on_interface = 0;
+  for(std::size_t v = 0; v < mesh.points.size(); ++v) {
+    if(mask[v] != (2 | 4)) continue;
+    ++on_interface;
+    const P3& p = mesh.points[v];
+    double d = 1.; // distance to the inner cube's surface, for a point in the closed cube
+    for(int k = 0; k < 3; ++k) {
+      EXPECT_GE(p[k], 1. / 3 - 1e-12);
+      EXPECT_LE(p[k], 2. / 3 + 1e-12);
+      d = std::min(d, std::min(std::abs(p[k] - 1. / 3), std::abs(p[k] - 2. / 3)));
+    }
+    EXPECT_LE(d, 1e-12) << "interface vertex " << v << " left the inner cube's surface";
+  }
+  EXPECT_GT(on_interface, 50u);
+}
