@@ -171,13 +171,6 @@ public:
     const auto it = feature_edge.find(tet_edge_key(a, b));
     return it == feature_edge.end() ? -1 : it->second;
   }
-  /// the live tetrahedra with face (a, b, c): 1 on the outer boundary, 2 inside
-  int face_tet_count(int a, int b, int c) const
-  {
-    int n = 0;
-    for(int t : inc[a]) if(has(tet[t], b) && has(tet[t], c)) ++n;
-    return n;
-  }
   /// the tetrahedron other than t across its face opposite T[k] (-1 on the outer boundary)
   int opposite_tet(int t, int k) const
   {
