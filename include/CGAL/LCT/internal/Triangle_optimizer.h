@@ -621,12 +621,8 @@ public:
       if(!find_edge(e.first, e.second, t, i)) continue;
       const Point mid = 0.5 * (m.point[e.first] + m.point[e.second]);
       const Point p = m.eseg[t][i] >= 0 ? Point(m.segments[m.eseg[t][i]].project(mid)) : m_geom.project_free(mid);
-      const Tensor Mp = metric_at(p);
-      if(!split_is_valid(t, i, p, Mp)) continue;
-      const int nv = m.split_edge(t, i, p, Mp);
-      mark_error_vertex(nv);
-      wake_vertex(nv); wake_vertex(e.first); wake_vertex(e.second);
-      m_moved.push_back(nv);
+      if(!error_edge_split(t, i, p)) continue;
+      wake_vertex(e.first); wake_vertex(e.second);
       ++ns;
     }
     const int nt = int(scan.size());
@@ -650,14 +646,9 @@ public:
           if(m.eseg[t][u.edge] >= 0) continue; // a feature edge: its own chord test above
           t2 = m.n[t][u.edge];
           if(t2 >= 0 && touched[t2]) continue;
-          const Tensor Mp = metric_at(u.point);
-          if(!split_is_valid(t, u.edge, u.point, Mp)) continue;
+          if(!error_edge_split(t, u.edge, u.point)) continue;
           touched[t] = 1;
           if(t2 >= 0) touched[t2] = 1;
-          const int nv = m.split_edge(t, u.edge, u.point, Mp);
-          mark_error_vertex(nv);
-          wake_vertex(nv);
-          m_moved.push_back(nv);
           ++ns;
         } else {
           touched[t] = 1;
@@ -673,6 +664,19 @@ public:
     }
     m_stats.splits += ns;
     return ns;
+  }
+
+  /// inserts p (on the reference, or on the curve of a feature edge) into side i of triangle t
+  /// if the split is valid
+  bool error_edge_split(int t, int i, const Point& p)
+  {
+    const Tensor Mp = metric_at(p);
+    if(!split_is_valid(t, i, p, Mp)) return false;
+    const int nv = m_mesh.split_edge(t, i, p, Mp);
+    mark_error_vertex(nv);
+    wake_vertex(nv);
+    m_moved.push_back(nv);
+    return true;
   }
 
   /// inserts p (on the reference) into triangle t if no new triangle degenerates or folds
