@@ -7,5 +7,5 @@ export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends \
   g++ cmake make libcgal-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev \
-  libgtest-dev libtet1.5-dev libtbb-dev librsvg2-bin >/dev/null
+  libgtest-dev libtet1.5-dev libtbb-dev librsvg2-bin doxygen >/dev/null
 echo "dependencies installed"

@@ -258,7 +258,7 @@ void rebuild_triangulation_3(Tr& tr, const std::vector<Eigen::Vector3d>& pts, co
 
 /*!
   \ingroup PkgLCTRef
-  LCT optimisation of a tetrahedral mesh given as arrays (Sections 3.3-3.4 of Fu et al. 2014):
+  LCT optimisation of a tetrahedral mesh given as arrays (Sections 3.3-3.4 of Fu et al.\ 2014):
   alternating metric edge split/collapse and relaxation (Newton vertex updates with line search,
   energy-decreasing 2-3 flips and edge removals), then the sliver pass. The boundary is the
   mesh's own boundary faces: boundary vertices slide on it (projected through AABB trees), vertices

@@ -22,7 +22,7 @@ namespace LCT {
 
 /*!
   \ingroup PkgLCTRef
-  The curvature metric of a reference surface (Fu et al. 2014, Section 4): at each reference vertex
+  The curvature metric of a reference surface (Fu et al.\ 2014, Section 4): at each reference vertex
   \f$ M = Q\,\mathrm{diag}(\hat\kappa_1, \hat\kappa_2, 0)\,Q^T \f$ with \f$ Q = [U_1, U_2, N] \f$ the principal
   frame and \f$ \hat\kappa_i = \max(|\kappa_i|, \kappa_{\min}) \f$ (\f$ \kappa_{\min} = 10^{-4} \f$), the curvature
   tensors estimated per face (Rusinkiewicz 2004) and smoothed by one-ring averaging in a common

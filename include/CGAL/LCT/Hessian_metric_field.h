@@ -13,7 +13,7 @@ namespace LCT {
 
 /*!
   \ingroup PkgLCTClasses
-  The metric induced by the Hessian of a function \f$ u \f$ (Eq. 1 of Fu et al. 2014):
+  The metric induced by the Hessian of a function \f$ u \f$ (Eq.\ 1 of Fu et al.\ 2014):
   \f$ M = Q|\Lambda|Q^T + \delta I \f$ (the majorant of \f$ \partial^2 u = Q\Lambda Q^T \f$), normalised
   for the \f$ L^p \f$ interpolation error as \f$ \mathbf{M} = \det(M)^{-1/(2p+d)} M \f$.
   With \f$ p = 1, d = 2 \f$ this is \f$ \det(M)^{-1/4} M \f$. Model of `MetricField`.
@@ -29,6 +29,7 @@ public:
   typedef Eigen::Matrix<double, D, 1> Point;
   typedef Eigen::Matrix<double, D, D> Tensor;
 
+  /// \param h the functor returning the exact Hessian of \f$ u \f$
   /// \param delta the regularisation \f$ \delta \f$ of Eq. 1 (the paper: 1e-8)
   /// \param p the exponent of the \f$ L^p \f$ norm (the paper: 1)
   explicit Hessian_metric_field(HessianFunctor h, double delta = 1e-8, double p = 1.)
@@ -55,6 +56,7 @@ private:
 };
 
 /// \ingroup PkgLCTClasses
+/// helper to deduce the Hessian functor type
 template <int D, typename HessianFunctor>
 Hessian_metric_field<D, HessianFunctor> make_hessian_metric_field(HessianFunctor h, double delta = 1e-8, double p = 1.)
 {

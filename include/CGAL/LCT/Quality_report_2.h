@@ -52,7 +52,7 @@ struct Quality_statistics
 
 /*!
   \ingroup PkgLCTRef
-  The quality measures of Fu et al. 2014 (Section 4) for a triangle mesh under a metric. Each
+  The quality measures of Fu et al.\ 2014 (Section 4) for a triangle mesh under a metric. Each
   triangle is mapped to isotropic space by \f$ F \f$ with \f$ F^TF = H_\tau \f$, the mean of its vertex
   tensors: \f$ \theta \f$ is its smallest angle (degrees), \f$ \xi = 4\sqrt{3}\,a/(p\,h) \f$ (area, perimeter,
   longest edge), \f$ \chi = a / \bar a \f$ the area relative to the mean. \f$ r_6 \f$ is the share of interior

@@ -21,7 +21,7 @@ namespace LCT {
 
 /*!
   \ingroup PkgLCTRef
-  The tetrahedron quality measures of Fu et al. 2014 (Section 4) in metric space: each tetrahedron
+  The tetrahedron quality measures of Fu et al.\ 2014 (Section 4) in metric space: each tetrahedron
   is mapped by \f$ F \f$ with \f$ F^TF = H_\tau \f$ (the mean of its four vertex tensors). Per
   tetrahedron: the smallest of its six dihedral angles \f$ \theta \f$ (degrees; optimum
   \f$ \cos^{-1}(1/3) \approx 70.53^\circ \f$) and the radius-edge ratio \f$ \rho \f$ = circumradius /

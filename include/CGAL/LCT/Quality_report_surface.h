@@ -17,7 +17,7 @@ namespace LCT {
 
 /*!
   \ingroup PkgLCTRef
-  The quality report of a surface mesh (Fu et al. 2014, Table 3): \f$ \theta, \xi, \chi \f$ of each triangle
+  The quality report of a surface mesh (Fu et al.\ 2014, Table 3): \f$ \theta, \xi, \chi \f$ of each triangle
   in its own plane under the tangent metric \f$ B^T H_\tau B \f$ (\f$ H_\tau \f$ the mean of its vertex
   tensors), %\f$ \theta < 30^\circ \f$, \f$ r_6 \f$, and the Hausdorff distance \f$ D_H \f$ between the mesh and the
   reference relative to the reference's bounding-box diagonal (both one-sided distances, by

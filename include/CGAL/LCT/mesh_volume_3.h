@@ -67,7 +67,7 @@ Mesh_optimization_return_code mesh_volume_from_surface(const std::vector<Eigen::
 /*!
   \ingroup PkgLCTRef
   The surface of the box [lo, hi] as triangles, `n` segments per box edge, oriented outwards
-  (the domain of the paper's Figs. 14 and 15).
+  (the domain of the paper's Figs.\ 14 and 15).
 */
 inline void box_surface(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, int n,
                         std::vector<Eigen::Vector3d>& points, std::vector<std::array<int, 3>>& faces)

@@ -266,9 +266,9 @@ namespace Polygon_mesh_processing {
 
 /*!
   \ingroup PkgLCTRef
-  Anisotropic remeshing of the triangle surface `pmesh` by LCT (Fu et al. 2014), in the style of
-  `isotropic_remeshing()`: the triangles follow `metric` (a `MetricField` for surfaces, e.g.
-  `CGAL::LCT::Curvature_metric_field_3`), vertices stay on the reference surface (AABB tree over a
+  Anisotropic remeshing of the triangle surface `pmesh` by LCT (Fu et al.\ 2014), in the style of
+  `isotropic_remeshing()`: the triangles follow `metric` (a `MetricField` for surfaces, for
+  instance `CGAL::LCT::Curvature_metric_field_3`), vertices stay on the reference surface (AABB tree over a
   copy of its triangles), sharp features are kept as chains of edges.
   `faces` may be all the faces of `pmesh` or a patch of them: then only the patch is remeshed and
   its border (the edges shared with the other faces, and the mesh's border edges in the patch)

@@ -83,7 +83,7 @@ inline bool render_finite(const Eigen::Vector3d& v)
   \ingroup PkgLCTIO
   Writes an SVG picture of a triangle surface mesh: orthographic projection along `opt.view`,
   back faces culled (the faces must be consistently oriented with outward normals: a face is
-  drawn when ((b - a) x (c - a)) . view > 0), the others painted back to front by the depth of
+  drawn when \f$ ((b - a) \times (c - a)) \cdot \mathit{view} > 0 \f$), the others painted back to front by the depth of
   their centroid, each filled with the colour of `face_values[i]` (see `Surface_render_options`)
   times a flat headlight shading, with thin dark edges, optional feature edges and a
   legend (colour bar, `opt.title`, value range). The picture is `opt.width_px` wide and fitted to
