@@ -500,8 +500,9 @@ inline Medit_mesh read_gmsh_msh(const std::string& filename)
       c.fail("duplicate section $MeshFormat");
     if(tok.size() < 2 || tok[0] != '$')
       c.fail("expected a section ($Name), found " + internal::medit_quote(tok) +
-             (internal::Medit_tokenizer::looks_numeric(tok) ? " (more data than the count of the previous section announced?)"
-                                                  : ""));
+             (internal::Medit_tokenizer::looks_numeric(tok)
+                ? " (more data than the count of the previous section announced?)"
+                : ""));
     if(tok.compare(0, 4, "$End") == 0)
       c.fail("unexpected " + internal::medit_quote(tok) + " without its section");
     const std::string section = tok;
@@ -654,8 +655,16 @@ inline Medit_mesh read_gmsh_msh(const std::string& filename)
       c.binary = c.in_binary_file();
       auto add = [&](long long type, int dim, int block, long long tag, const std::vector<long long>& nt) {
         switch(type) {
-          case 15: points.nodes.push_back({{node_of(nt[0], section)}}); points.tags.push_back(tag); points.blocks.push_back(block); break;
-          case 1: lines.nodes.push_back({{node_of(nt[0], section), node_of(nt[1], section)}}); lines.tags.push_back(tag); lines.blocks.push_back(block); break;
+          case 15:
+            points.nodes.push_back({{node_of(nt[0], section)}});
+            points.tags.push_back(tag);
+            points.blocks.push_back(block);
+            break;
+          case 1:
+            lines.nodes.push_back({{node_of(nt[0], section), node_of(nt[1], section)}});
+            lines.tags.push_back(tag);
+            lines.blocks.push_back(block);
+            break;
           case 2:
             tris.nodes.push_back({{node_of(nt[0], section), node_of(nt[1], section), node_of(nt[2], section)}});
             tris.tags.push_back(tag);
@@ -807,7 +816,10 @@ inline Medit_mesh read_gmsh_msh(const std::string& filename)
         auto it = names.find({0, p});
         if(it != names.end()) {
           const std::string nm = internal::gmsh_lower(it->second);
-          mark = nm == "corners" ? kCorner : nm == "requiredvertices" ? kRequired : nm == "vertexreferences" ? kPlain : 0;
+          mark = nm == "corners"            ? kCorner
+                 : nm == "requiredvertices" ? kRequired
+                 : nm == "vertexreferences" ? kPlain
+                                            : 0;
         }
       }
       if(mark != 0)
@@ -1062,7 +1074,8 @@ inline void write_gmsh_msh(const std::string& filename, const Medit_mesh& m, boo
     out << "$EndPhysicalNames\n";
   }
   begin("Entities");
-  put_size(n_points); sp(); put_size(ents[1].size()); sp(); put_size(ents[2].size()); sp(); put_size(ents[3].size()); nl();
+  put_size(n_points); sp(); put_size(ents[1].size()); sp();
+  put_size(ents[2].size()); sp(); put_size(ents[3].size()); nl();
   for(std::size_t i = 0; i < n_points; ++i) {
     const int v = point_vertices[i];
     const int mk = marks[static_cast<std::size_t>(v)];
@@ -1104,13 +1117,15 @@ inline void write_gmsh_msh(const std::string& filename, const Medit_mesh& m, boo
   end("Nodes");
 
   begin("Elements");
-  put_size(n_blocks); sp(); put_size(n_elements); sp(); put_size(n_elements == 0 ? 0 : 1); sp(); put_size(n_elements); nl();
+  put_size(n_blocks); sp(); put_size(n_elements); sp();
+  put_size(n_elements == 0 ? 0 : 1); sp(); put_size(n_elements); nl();
   std::size_t first_tag = 1;
   auto write_blocks = [&](int dim, int type, std::size_t count, auto&& nodes_of) {
     if(!extra_entity)
       for(std::size_t i = 0; i < ents[static_cast<std::size_t>(dim)].size(); ++i) {
         const Entity& e = ents[static_cast<std::size_t>(dim)][i];
-        put_int(dim); sp(); put_int(static_cast<int>(i + 1)); sp(); put_int(type); sp(); put_size(e.elements.size()); nl();
+        put_int(dim); sp(); put_int(static_cast<int>(i + 1)); sp();
+        put_int(type); sp(); put_size(e.elements.size()); nl();
         for(std::size_t k : e.elements) {
           put_size(first_tag + k);
           for(int v : nodes_of(k)) { sp(); put_size(static_cast<std::size_t>(v) + 1); }
