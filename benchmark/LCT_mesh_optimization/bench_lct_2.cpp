@@ -36,8 +36,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#ifndef LCT_SHARED_DATA_DIR
-#  define LCT_SHARED_DATA_DIR ""
+#ifndef LCT_DATA_DIR
+#  define LCT_DATA_DIR ""
 #endif
 
 namespace fs = std::filesystem;
@@ -651,13 +651,13 @@ static void usage(std::ostream& os)
         "Times the LCT pipeline (from the square's boundary, one thread) on the paper's 2D Examples I-IV\n"
         "and compares it with BAMG run inside the benchmark (ffbamg, 3 adaptation passes; Gmsh's\n"
         "Mesh.Algorithm = 7). Prints figures, never pass/fail. Progress on stderr.\n"
-        "  --data-dir DIR  the shared data (holds 2d/ex2a_bamg_1284.mesh); default: the build's\n"
-        "                  LCT_SHARED_DATA_DIR, else ../../../shared/data from this source file\n";
+        "  --data-dir DIR  the data directory (holds 2d/ex2a_bamg_1284.mesh); default: the build's\n"
+        "                  LCT_DATA_DIR, else ../../../data from this source file\n";
 }
 
 int main(int argc, char** argv)
 {
-  std::string which = "all", ffbamg_name = "ffbamg", gmsh_name = "gmsh", data_dir = LCT_SHARED_DATA_DIR;
+  std::string which = "all", ffbamg_name = "ffbamg", gmsh_name = "gmsh", data_dir = LCT_DATA_DIR;
   bool peers = true, keep = false;
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -680,7 +680,7 @@ int main(int argc, char** argv)
   if(examples.empty()) { std::cerr << "bench_lct_2: unknown example '" << which << "' (ex1 ex2a ex3 ex4 all)\n"; return 2; }
   if(data_dir.empty()) {
     const fs::path src(__FILE__);
-    if(src.is_absolute()) data_dir = (src.parent_path() / "../../../shared/data").lexically_normal().string();
+    if(src.is_absolute()) data_dir = (src.parent_path() / "../../../data").lexically_normal().string();
   }
 
   const std::string ffbamg = peers ? find_program(ffbamg_name) : std::string();

@@ -1,7 +1,7 @@
 // bench_surface: timed benchmark of anisotropic surface remeshing. It compares our
 // CGAL::Polygon_mesh_processing::anisotropic_remeshing (the pipeline of the lct_remesh_surface
 // tool with --vertices N) with CGAL's own isotropic_remeshing aimed at the same vertex count, both
-// in this process, on the shared surface meshes. It prints figures, never pass/fail. See README.md
+// in this process, on the surface meshes of data/meshes. It prints figures, never pass/fail. See README.md
 // in this directory for the columns and the exact settings.
 //
 //   bench_surface [--case fertility|fandisk|rocker-arm|fertility_small] [--quick] [--no-peers]
@@ -36,8 +36,8 @@
 #include <thread>
 #include <vector>
 
-#ifndef LCT_SHARED_DATA_DIR
-#  define LCT_SHARED_DATA_DIR ""
+#ifndef LCT_DATA_DIR
+#  define LCT_DATA_DIR ""
 #endif
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
@@ -294,7 +294,7 @@ static void usage(std::ostream& os)
   os << "usage: bench_surface [--case fertility|fandisk|rocker-arm|fertility_small] [--quick] [--no-peers]\n"
         "                     [--data-dir DIR] [--tolerance T]\n"
         "Times our anisotropic_remeshing (the pipeline of lct_remesh_surface --vertices N) against CGAL's\n"
-        "isotropic_remeshing aimed at the same vertex count, on the shared surface meshes; both meshes are\n"
+        "isotropic_remeshing aimed at the same vertex count, on the surface meshes of data/meshes; both meshes are\n"
         "evaluated under our curvature metric of the input. Prints figures, never pass/fail. Progress on stderr.\n"
         "  (default)        fertility N=12480, fandisk N=7950, rocker-arm N=5550\n"
         "  --case NAME      one of them (or fertility_small, N=2500)\n"
@@ -302,13 +302,13 @@ static void usage(std::ostream& os)
         "  --no-peers       skip CGAL's isotropic_remeshing\n"
         "  --tolerance T    our geometric tolerance for every case (relative to the diagonal; default 0,\n"
         "                   as lct_remesh_surface --vertices N)\n"
-        "  --data-dir DIR   the shared data (holds meshes/); default: the build's LCT_SHARED_DATA_DIR,\n"
-        "                   else ../../../shared/data from this source file\n";
+        "  --data-dir DIR   the data directory (holds meshes/); default: the build's LCT_DATA_DIR,\n"
+        "                   else ../../../data from this source file\n";
 }
 
 int main(int argc, char** argv)
 {
-  std::string which, data_dir = LCT_SHARED_DATA_DIR;
+  std::string which, data_dir = LCT_DATA_DIR;
   bool peers = true, quick = false;
   double tolerance = -1.;
   for(int i = 1; i < argc; ++i) {
@@ -347,7 +347,7 @@ int main(int argc, char** argv)
     for(Case& c : cases) c.tolerance = tolerance;
   if(data_dir.empty()) {
     const fs::path src(__FILE__);
-    if(src.is_absolute()) data_dir = (src.parent_path() / "../../../shared/data").lexically_normal().string();
+    if(src.is_absolute()) data_dir = (src.parent_path() / "../../../data").lexically_normal().string();
   }
 
   std::cout << "bench_surface: anisotropic surface remeshing, LCT (ours) vs CGAL isotropic_remeshing at the same vertex count; CGAL "

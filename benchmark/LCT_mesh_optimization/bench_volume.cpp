@@ -241,7 +241,7 @@ void subdomain_case(bool peers)
 
 int main(int argc, char** argv)
 {
-  std::string only, data = LCT_SHARED_DATA_DIR, dump;
+  std::string only, data = LCT_DATA_DIR, dump;
   bool peers = true;
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];

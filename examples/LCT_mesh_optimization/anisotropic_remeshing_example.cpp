@@ -1,7 +1,7 @@
 // Anisotropic remeshing of a surface with the curvature metric of the input, keeping its sharp
 // edges: CGAL::Polygon_mesh_processing::anisotropic_remeshing() on a Surface_mesh.
 // usage: anisotropic_remeshing_example [FILE.off [N [OUT.off]]]   (default: fandisk.off, 7950)
-//   anisotropic_remeshing_example ../shared/data/meshes/fertility.off 12480 fertility_12k.off
+//   anisotropic_remeshing_example data/meshes/fertility.off 12480 fertility_12k.off
 #include <CGAL/Polygon_mesh_processing/anisotropic_remeshing.h>
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
@@ -20,7 +20,7 @@ namespace lct = CGAL::LCT::parameters;
 
 int main(int argc, char** argv)
 {
-  const std::string file = argc > 1 ? argv[1] : std::string(LCT_SHARED_DATA_DIR) + "/meshes/fandisk.off";
+  const std::string file = argc > 1 ? argv[1] : std::string(LCT_DATA_DIR) + "/meshes/fandisk.off";
   const std::size_t n = argc > 2 ? std::stoul(argv[2]) : 7950;
   Mesh mesh;
   if(!PMP::IO::read_polygon_mesh(file, mesh) || !CGAL::is_triangle_mesh(mesh)) {

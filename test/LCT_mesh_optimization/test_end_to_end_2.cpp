@@ -8,13 +8,14 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <set>
 #include <string>
 #include <sys/wait.h>
 
 namespace {
 namespace lct = CGAL::LCT::parameters;
 typedef Eigen::Vector2d P2;
-const std::string data_dir = LCT_SHARED_DATA_DIR;
+const std::string data_dir = LCT_DATA_DIR;
 
 std::vector<std::vector<P2>> square(double lo, double hi)
 {
@@ -159,6 +160,34 @@ TEST(EndToEnd2_, Tool_bad_input_exits_2)
   const std::string neg_sol = tmp_file("neg.sol", "MeshVersionFormatted 2\nDimension 2\nSolAtVertices\n3\n1 3\n1 0 1\n1 0 -1\n1 0 1\nEnd\n");
   EXPECT_EQ(run_tool("--metric-sol " + nan_sol + " --metric-mesh " + bg), 2);
   EXPECT_EQ(run_tool("--metric-sol " + neg_sol + " --metric-mesh " + bg), 2);
+}
+
+// --metric-tensor: a constant anisotropic metric on [0,1]^2 without a file. M = diag(400, 25):
+// unit edges are 0.05 long across x and 0.2 along y.
+TEST(EndToEnd2_, Tool_constant_tensor_metric)
+{
+  const std::string out = ::testing::TempDir() + "lct_e2e_tensor";
+  ASSERT_EQ(run_tool("--metric-tensor 400,0,25 -o " + out + ".mesh"), 0);
+  const auto m = CGAL::LCT::IO::read_medit_mesh(out + ".mesh");
+  std::set<std::pair<int, int>> edges;
+  for(const auto& t : m.triangles)
+    for(int k = 0; k < 3; ++k) edges.insert(std::minmax(t[k], t[(k + 1) % 3]));
+  double dx = 0, dy = 0, metric_length = 0;
+  for(const auto& e : edges) {
+    const double ax = std::abs(m.vertices[e.first][0] - m.vertices[e.second][0]);
+    const double ay = std::abs(m.vertices[e.first][1] - m.vertices[e.second][1]);
+    dx += ax; dy += ay; metric_length += std::sqrt(400 * ax * ax + 25 * ay * ay);
+  }
+  EXPECT_LT(dx / dy, 0.5); // 0.25 for edges that follow the metric exactly
+  EXPECT_NEAR(metric_length / double(edges.size()), 1., 0.2);
+  for(const auto& v : m.vertices) {
+    EXPECT_GE(std::min(v[0], v[1]), -1e-12);
+    EXPECT_LE(std::max(v[0], v[1]), 1. + 1e-12);
+  }
+  EXPECT_EQ(run_tool("--metric-tensor 1,2,1"), 2);          // not positive definite
+  EXPECT_EQ(run_tool("--metric-tensor 1,0"), 2);            // three numbers needed
+  EXPECT_EQ(run_tool("--metric-tensor 1,0,inf"), 2);
+  EXPECT_EQ(run_tool("--metric ex1 --metric-tensor 1,0,1"), 2); // two metrics
 }
 
 TEST(EndToEnd2_, Tool_interpolated_metric_from_sol)

@@ -8,6 +8,7 @@
 #include <CGAL/LCT/IO/Medit.h>
 #include <CGAL/LCT/IO/SVG.h>
 #include <CGAL/LCT/IO/VTU.h>
+#include "io_test_helpers.h"
 
 #include <gtest/gtest.h>
 
@@ -32,43 +33,11 @@ namespace {
 
 using namespace CGAL::LCT;
 using namespace CGAL::LCT::IO;
+using namespace lct_test;
 
-const std::string kEx1 = "/work/shared/data/2d/ex1_bamg_2291.mesh";
-const std::string kEx2a = "/work/shared/data/2d/ex2a_bamg_1284.mesh";
-
-// unique file name under the test temp directory; the file is removed by the Temp_file destructor
-struct Temp_file
-{
-  std::string path;
-  explicit Temp_file(const std::string& suffix)
-  {
-    static std::atomic<int> counter(0);
-    std::string dir = ::testing::TempDir();
-    if(dir.empty())
-      dir = "/tmp/";
-    if(dir.back() != '/')
-      dir += '/';
-    const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = info ? std::string(info->test_suite_name()) + "_" + info->name() : std::string("io");
-#ifndef _WIN32
-    name += "_" + std::to_string(static_cast<long>(::getpid()));
-#endif
-    name += "_" + std::to_string(counter++);
-    path = dir + "lct_" + name + suffix;
-  }
-  ~Temp_file() { std::remove(path.c_str()); }
-  void write(const std::string& text) const
-  {
-    std::ofstream out(path, std::ios::binary);
-    out << text;
-  }
-};
-
-std::string slurp(const std::string& file)
-{
-  std::ifstream in(file, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+// BAMG's meshes of Examples I and II, in the repository's data/2d (see data/SOURCES.md)
+const std::string kEx1 = std::string(LCT_DATA_DIR) + "/2d/ex1_bamg_2291.mesh";
+const std::string kEx2a = std::string(LCT_DATA_DIR) + "/2d/ex2a_bamg_1284.mesh";
 
 std::size_t count_substr(const std::string& s, const std::string& sub)
 {
@@ -76,49 +45,6 @@ std::size_t count_substr(const std::string& s, const std::string& sub)
   for(std::size_t p = s.find(sub); p != std::string::npos; p = s.find(sub, p + sub.size()))
     ++n;
   return n;
-}
-
-bool file_exists(const std::string& f) { return std::ifstream(f).good(); }
-
-// Runs f, expects a File_format_error whose message contains the file name and, if line > 0,
-// ":<line>:"; returns the message.
-std::string expect_format_error(const std::function<void()>& f, const std::string& file, long line)
-{
-  try {
-    f();
-  } catch(const File_format_error& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find(file), std::string::npos) << what;
-    EXPECT_EQ(e.file(), file);
-    if(line > 0) {
-      EXPECT_EQ(e.line(), line) << what;
-      EXPECT_NE(what.find(":" + std::to_string(line) + ":"), std::string::npos) << what;
-    }
-    return what;
-  } catch(const std::exception& e) {
-    ADD_FAILURE() << "expected File_format_error, got another exception: " << e.what();
-    return std::string();
-  }
-  ADD_FAILURE() << "expected File_format_error, nothing thrown";
-  return std::string();
-}
-
-void expect_same(const Medit_mesh& a, const Medit_mesh& b)
-{
-  EXPECT_EQ(a.dimension, b.dimension);
-  ASSERT_EQ(a.vertices.size(), b.vertices.size());
-  for(std::size_t i = 0; i < a.vertices.size(); ++i)
-    for(std::size_t k = 0; k < 3; ++k)
-      EXPECT_EQ(a.vertices[i][k], b.vertices[i][k]) << "vertex " << i << " coordinate " << k;
-  EXPECT_EQ(a.vertex_refs, b.vertex_refs);
-  EXPECT_EQ(a.edges, b.edges);
-  EXPECT_EQ(a.edge_refs, b.edge_refs);
-  EXPECT_EQ(a.triangles, b.triangles);
-  EXPECT_EQ(a.triangle_refs, b.triangle_refs);
-  EXPECT_EQ(a.tetrahedra, b.tetrahedra);
-  EXPECT_EQ(a.tetrahedron_refs, b.tetrahedron_refs);
-  EXPECT_EQ(a.corners, b.corners);
-  EXPECT_EQ(a.required_vertices, b.required_vertices);
 }
 
 Medit_mesh small_2d()
@@ -283,9 +209,7 @@ namespace {
 
 void check_sample(const std::string& file, std::size_t nv, std::size_t nt)
 {
-  if(!file_exists(file)) {
-    GTEST_SKIP() << "sample file " << file << " not present";
-  }
+  ASSERT_TRUE(file_exists(file)) << "sample file " << file << " missing from the repository's data/";
   const Medit_mesh m = read_medit_mesh(file);
   EXPECT_EQ(m.dimension, 2);
   EXPECT_EQ(m.vertices.size(), nv);
@@ -375,7 +299,8 @@ TEST(IO_MeditErrors, TruncatedTriangles)
   EXPECT_NE(what.find("unexpected end of file in section Triangles"), std::string::npos) << what;
 
   // the real sample cut in the middle of its Triangles section
-  if(file_exists(kEx1)) {
+  {
+    ASSERT_TRUE(file_exists(kEx1)) << kEx1 << " missing from the repository's data/";
     Temp_file g(".mesh");
     std::string ex1 = slurp(kEx1);
     const std::size_t tri = ex1.find("Triangles");
@@ -506,7 +431,8 @@ TEST(IO_MeditErrors, Meshb)
 // never crash or hang.
 TEST(IO_MeditErrors, FuzzSamples)
 {
-  std::string base = file_exists(kEx2a) ? slurp(kEx2a) : std::string(kSmall2d);
+  ASSERT_TRUE(file_exists(kEx2a)) << kEx2a << " missing from the repository's data/";
+  std::string base = slurp(kEx2a);
   Temp_file f(".mesh");
   unsigned long long state = 12345;
   auto rnd = [&state]() {
@@ -788,8 +714,7 @@ TEST(IO_SVG, YAxisPointsUp)
 
 TEST(IO_SVG, SampleMesh)
 {
-  if(!file_exists(kEx2a))
-    GTEST_SKIP() << "sample not present";
+  ASSERT_TRUE(file_exists(kEx2a)) << kEx2a << " missing from the repository's data/";
   const Medit_mesh m = read_medit_mesh(kEx2a);
   std::vector<std::array<double, 2>> pts;
   for(const auto& p : m.vertices)

@@ -641,7 +641,7 @@ int run_surface_tool(const std::string& args)
 
 TEST(SurfaceRemeshing_, ToolRemeshesFertilitySmallAndRejectsBadFiles)
 {
-  const std::string data = std::string(LCT_SHARED_DATA_DIR) + "/meshes/";
+  const std::string data = std::string(LCT_DATA_DIR) + "/meshes/";
   const std::string out = ::testing::TempDir() + "lct_surface_tool";
   ASSERT_EQ(run_surface_tool("--reference " + data + "fertility_small.off --vertices 2000 -o " + out + ".off --report " +
                              out + ".json --metric-out " + out + ".sol --svg " + out + ".svg --view 0,0,1"), 0);
