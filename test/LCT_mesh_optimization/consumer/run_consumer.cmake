@@ -1,0 +1,46 @@
+# ctest's Package.InstallAndConsume: installs the build tree into a staging prefix, moves the
+# prefix elsewhere (the package must be relocatable), configures and builds the consumer project
+# against it with find_package(LCT_mesh_optimization CONFIG), runs its programs and the
+# installed tools' --version.
+# Variables: BUILD_DIR (the project's build tree), SOURCE_DIR (consumer sources), WORK_DIR.
+foreach(v BUILD_DIR SOURCE_DIR WORK_DIR)
+  if(NOT DEFINED ${v})
+    message(FATAL_ERROR "run_consumer.cmake: -D${v}=... missing")
+  endif()
+endforeach()
+function(run what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message("${out}")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${what} failed (${rc}):\n${err}")
+  endif()
+endfunction()
+file(REMOVE_RECURSE ${WORK_DIR})
+file(MAKE_DIRECTORY ${WORK_DIR})
+run("cmake --install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/stage)
+file(RENAME ${WORK_DIR}/stage ${WORK_DIR}/prefix)
+foreach(f include/CGAL/lct_optimize_mesh_3.h include/CGAL/LCT/version.h bin/lct_mesh_2 bin/lct_mesh_3 bin/lct_remesh_surface)
+  if(NOT EXISTS ${WORK_DIR}/prefix/${f})
+    message(FATAL_ERROR "not installed: ${f}")
+  endif()
+endforeach()
+run("configure" ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/build -DCMAKE_BUILD_TYPE=Release
+    -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix)
+run("build" ${CMAKE_COMMAND} --build ${WORK_DIR}/build -j2)
+run("consumer_2d_surface" ${WORK_DIR}/build/consumer_2d_surface)
+run("consumer_volume" ${WORK_DIR}/build/consumer_volume)
+foreach(tool lct_mesh_2 lct_mesh_3 lct_remesh_surface)
+  execute_process(COMMAND ${WORK_DIR}/prefix/bin/${tool} --version RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+  if(NOT rc EQUAL 0 OR NOT out MATCHES "${tool} \\(LCT_mesh_optimization\\) ${EXPECTED_VERSION}")
+    message(FATAL_ERROR "${tool} --version: '${out}' (${rc}), expected the version ${EXPECTED_VERSION}")
+  endif()
+  message("${out}")
+endforeach()
+# a version the package does not offer is refused
+file(WRITE ${WORK_DIR}/v2/CMakeLists.txt "cmake_minimum_required(VERSION 3.14)\nproject(v2 LANGUAGES CXX)\nfind_package(LCT_mesh_optimization 2.0 CONFIG REQUIRED)\n")
+execute_process(COMMAND ${CMAKE_COMMAND} -S ${WORK_DIR}/v2 -B ${WORK_DIR}/v2/build -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix
+                RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+if(rc EQUAL 0)
+  message(FATAL_ERROR "find_package(LCT_mesh_optimization 2.0) succeeded against version ${EXPECTED_VERSION}")
+endif()
+message("install, find_package, build and run: OK")
