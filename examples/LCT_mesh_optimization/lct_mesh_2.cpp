@@ -3,10 +3,14 @@
 // Exit codes: 0 success, 1 internal failure, 2 bad input (the message names the problem).
 
 #include <CGAL/lct_optimize_mesh_2.h>
+#include <CGAL/LCT/Uniform_metric_field.h>
+#include <CGAL/LCT/version.h>
+#include <CGAL/version.h>
 #include <CGAL/LCT/Paper_metric_fields_2.h>
 #include <CGAL/LCT/Interpolated_metric_field_2.h>
 #include <CGAL/LCT/Quality_report_2.h>
 #include <CGAL/LCT/IO/Medit.h>
+#include <CGAL/LCT/IO/Gmsh.h>
 #include <CGAL/LCT/IO/SVG.h>
 #include <CGAL/LCT/IO/VTU.h>
 
@@ -30,6 +34,7 @@ static void usage(std::ostream& os)
         "           | --initial FILE.mesh (start from this triangulation)\n"
         "           | --evaluate FILE.mesh (only report the quality of this mesh under the metric)\n"
         "  metric:  --metric NAME (ex1 ex2a ex2b ex3 ex4 uniform) [--metric-scale S]\n"
+        "           | --metric-tensor M11,M12,M22 (a constant SPD tensor, box [0,1]^2) [--metric-scale S]\n"
         "           | --metric-sol F.sol --metric-mesh F.mesh [--metric-scale S]\n"
         "  --no-refine             pure relaxation, vertex count kept\n"
         "  --vertices N            scale the metric to get about N vertices\n"
@@ -42,7 +47,9 @@ static void usage(std::ostream& os)
         "  --valence-flip-tolerance T  energy cost allowed to valence flips (default 1, negative: none)\n"
         "  --min-quality-target Q  final worst-element pass below this xi (default 0.7, 0: none)\n"
         "  -o OUT.mesh  --svg OUT.svg  --png OUT.png  --vtu OUT.vtu  --report OUT.json\n"
+        "  FILE.mesh, F.mesh, OUT.mesh: Medit .mesh, or Gmsh .msh (MSH 4.1 or 2.2 read, 4.1 written)\n"
         "  --quiet                 no progress output\n"
+        "  --version               print the version and exit\n"
         "With no argument: Example I (--metric ex1 --metric-scale 5.9 on [-5.5,5.5]^2), writing\n"
         "lct_ex1.mesh, lct_ex1.svg and lct_ex1.json.\n";
 }
@@ -124,9 +131,9 @@ int main(int argc, char** argv)
 {
   std::vector<std::string> args(argv + 1, argv + argc);
   const bool defaults = args.empty();
-  std::string metric_name = "ex1", sol_file, sol_mesh, domain_file, initial_file, out_mesh, svg, png, vtu, report;
+  std::string metric_name = "ex1", metric_tensor, sol_file, sol_mesh, domain_file, initial_file, out_mesh, svg, png, vtu, report;
   double scale = 1.;
-  bool scale_given = false, refine = true, quiet = false, have_box = false, evaluate_only = false;
+  bool metric_named = false, scale_given = false, refine = true, quiet = false, have_box = false, evaluate_only = false;
   std::size_t vertices = 0;
   double L = 1., beta = 1.3, guard = 0.3, time_limit = 0., convergence = 0.02, valence_tol = 1., min_quality = 0.7;
   int iterations = 0;
@@ -139,11 +146,16 @@ int main(int argc, char** argv)
         return args[++i];
       };
       if(a == "-h" || a == "--help") { usage(std::cout); return 0; }
+      else if(a == "--version") {
+        std::cout << "lct_mesh_2 (LCT_mesh_optimization) " CGAL_LCT_VERSION ", CGAL " CGAL_VERSION_STR "\n";
+        return 0;
+      }
       else if(a == "--box") { box = parse_list(value(), 4, a); have_box = true; }
       else if(a == "--domain") domain_file = value();
       else if(a == "--initial") initial_file = value();
       else if(a == "--evaluate") { initial_file = value(); evaluate_only = true; }
-      else if(a == "--metric") metric_name = value();
+      else if(a == "--metric") { metric_name = value(); metric_named = true; }
+      else if(a == "--metric-tensor") metric_tensor = value();
       else if(a == "--metric-scale") { scale = parse_double(value(), a); scale_given = true; }
       else if(a == "--metric-sol") sol_file = value();
       else if(a == "--metric-mesh") sol_mesh = value();
@@ -180,6 +192,8 @@ int main(int argc, char** argv)
     }
     if(!sol_file.empty() != !sol_mesh.empty())
       throw Invalid_input_error("--metric-sol and --metric-mesh must be given together");
+    if(int(metric_named) + int(!metric_tensor.empty()) + int(!sol_file.empty()) > 1)
+      throw Invalid_input_error("give one of --metric, --metric-tensor and --metric-sol/--metric-mesh");
     if(int(!domain_file.empty()) + int(!initial_file.empty()) + int(have_box) > 1)
       throw Invalid_input_error("give only one of --box, --domain and --initial");
     if(vertices > 0 && !refine) throw Invalid_input_error("--vertices cannot be combined with --no-refine");
@@ -190,10 +204,17 @@ int main(int argc, char** argv)
     CGAL::LCT::paper::Any_metric_field_2 metric;
     if(!sol_file.empty()) {
       auto bg = std::make_shared<CGAL::LCT::Interpolated_metric_field_2>(
-        CGAL::LCT::Interpolated_metric_field_2::from_medit(sol_mesh, sol_file));
+        CGAL::LCT::Interpolated_metric_field_2::from_medit(CGAL::LCT::IO::read_mesh_file(sol_mesh), sol_mesh, sol_file));
       metric.metric = [bg, scale](const P2& p) { return Eigen::Matrix2d(scale * (*bg)(p)); };
       const auto bb = bg->bounding_box();
       metric.xmin = bb[0]; metric.xmax = bb[1]; metric.ymin = bb[2]; metric.ymax = bb[3];
+    } else if(!metric_tensor.empty()) {
+      const std::vector<double> c = parse_list(metric_tensor, 3, "--metric-tensor");
+      Eigen::Matrix2d M;
+      M << c[0], c[1], c[1], c[2];
+      const CGAL::LCT::Uniform_metric_field<2> constant(Eigen::Matrix2d(scale * M)); // throws if not SPD
+      metric.metric = [constant](const P2& p) { return constant(p); };
+      metric.xmin = metric.ymin = 0; metric.xmax = metric.ymax = 1;
     } else {
       metric = CGAL::LCT::paper::named_metric_2(metric_name, scale);
     }
@@ -207,7 +228,7 @@ int main(int argc, char** argv)
     const auto t0 = std::chrono::steady_clock::now();
     CGAL::Mesh_optimization_return_code rc;
     if(!initial_file.empty()) {
-      const auto m = CGAL::LCT::IO::read_medit_mesh(initial_file);
+      const auto m = CGAL::LCT::IO::read_mesh_file(initial_file);
       if(m.dimension != 2) throw CGAL::LCT::File_format_error(initial_file, 0, "not a 2D mesh (Dimension 2 expected)");
       if(m.triangles.empty()) throw CGAL::LCT::File_format_error(initial_file, 0, "no Triangles: --initial needs a triangulation");
       for(const auto& p : m.vertices) pts.emplace_back(p[0], p[1]);
@@ -232,7 +253,7 @@ int main(int argc, char** argv)
     } else {
       std::vector<std::vector<P2>> loops;
       if(!domain_file.empty()) {
-        loops = loops_from_edges(CGAL::LCT::IO::read_medit_mesh(domain_file), domain_file);
+        loops = loops_from_edges(CGAL::LCT::IO::read_mesh_file(domain_file), domain_file);
       } else {
         if(!have_box) box = {metric.xmin, metric.xmax, metric.ymin, metric.ymax};
         if(!(box[1] > box[0]) || !(box[3] > box[2]))
@@ -288,7 +309,7 @@ int main(int argc, char** argv)
         for(int k = 0; k < 3; ++k) cnt[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}]++;
       for(const auto& kv : cnt)
         if(kv.second == 1) { m.edges.push_back({{kv.first.first, kv.first.second}}); m.edge_refs.push_back(1); }
-      CGAL::LCT::IO::write_medit_mesh(out_mesh, m);
+      CGAL::LCT::IO::write_mesh_file(out_mesh, m);
     }
     if(!svg.empty() || !png.empty()) {
       std::vector<std::array<double, 2>> p2;

@@ -4,10 +4,14 @@
 // Exit codes: 0 success, 1 internal failure, 2 bad input (the message names the problem).
 
 #include <CGAL/LCT/mesh_volume_3.h>
+#include <CGAL/LCT/version.h>
+#include <CGAL/version.h>
 #include <CGAL/LCT/Paper_metric_fields_3.h>
 #include <CGAL/LCT/Interpolated_metric_field.h>
+#include <CGAL/LCT/Uniform_metric_field.h>
 #include <CGAL/LCT/Quality_report_3.h>
 #include <CGAL/LCT/IO/Medit.h>
+#include <CGAL/LCT/IO/Gmsh.h>
 #include <CGAL/LCT/IO/VTU.h>
 #include <CGAL/LCT/IO/Surface_mesh_input.h>
 
@@ -32,12 +36,15 @@ static void usage(std::ostream& os)
 {
   os << "usage: lct_mesh_3 (--box X0,X1,Y0,Y1,Z0,Z1 | --surface FILE | --initial FILE.mesh) [options]\n"
         "  --box X0,X1,Y0,Y1,Z0,Z1   the box domain (default: the metric's box, or fig14's)\n"
-        "  --surface FILE            closed triangle surface (OFF, OBJ, PLY, STL, .mesh): TetGen start mesh\n"
-        "  --initial FILE.mesh       tetrahedral start mesh (Medit Tetrahedra; their references are subdomains,\n"
+        "  --surface FILE            closed triangle surface (OFF, OBJ, PLY, STL, .mesh, .msh): TetGen start mesh\n"
+        "  --initial FILE.mesh       tetrahedral start mesh (Medit Tetrahedra, or Gmsh .msh tetrahedra with physical\n"
+        "                            groups as references; the references are subdomains,\n"
         "                            the faces between two subdomains stay as internal interfaces)\n"
-        "  --metric NAME             fig14 (default), fig15, fig16, fig1r (Fu et al. 2014, Section 4.3)\n"
+        "  --metric NAME             fig14 (default), fig15, fig16, fig1r (Fu et al. 2014, Section 4.3), or\n"
+        "                            uniform (the identity: edges --target-edge-length long; box [0,1]^3)\n"
+        "  --metric-tensor M11,M12,M22,M13,M23,M33  a constant SPD tensor (Medit's order; box [0,1]^3)\n"
         "  --metric-sol F.sol        metric tensors (m11 m12 m22 m13 m23 m33) at the vertices of\n"
-        "  --metric-mesh F.mesh      this background tetrahedral mesh, linearly interpolated\n"
+        "  --metric-mesh F.mesh|.msh this background tetrahedral mesh, linearly interpolated\n"
         "                            (as written by MMG3D, Gmsh or --metric-out); instead of --metric\n"
         "  --metric-scale S          metric times S (more vertices: S^1.5 times)\n"
         "  --vertices N              aim at N vertices (the metric is scaled)\n"
@@ -51,10 +58,12 @@ static void usage(std::ostream& os)
         "  --iterations K            maximum outer iterations\n"
         "  --time-limit S            seconds\n"
         "  --box-divisions N         box surface start grid, N segments per box edge (default 2)\n"
-        "  -o OUT.mesh               output (Medit .mesh with Tetrahedra and boundary Triangles, or .vtu)\n"
+        "  -o OUT.mesh               output (Medit .mesh or Gmsh .msh (MSH 4.1) with Tetrahedra and boundary\n"
+        "                            Triangles, or .vtu)\n"
         "  --report OUT.json         quality report (metric space)\n"
         "  --metric-out OUT.sol      metric tensors at the output vertices (m11 m12 m22 m13 m23 m33)\n"
-        "  --quiet                   no progress output\n";
+        "  --quiet                   no progress output\n"
+        "  --version                 print the version and exit\n";
 }
 
 struct Progress
@@ -95,7 +104,7 @@ static double parse_number(const std::string& s, const char* what)
 int main(int argc, char** argv)
 {
   std::string box, surface_file, initial_file, metric_name = "fig14", out_file, report_file, sol_file,
-              metric_sol, metric_mesh;
+              metric_sol, metric_mesh, metric_tensor;
   bool metric_named = false;
   double metric_scale = 1., target_edge_length = 1.07, edge_length_ratio = 1.5, feature_angle = 60., sliver_bound = 15.;
   double time_limit = 0., tolerance = 3e-3;
@@ -113,6 +122,7 @@ int main(int argc, char** argv)
       else if(a == "--initial") initial_file = next();
       else if(a == "--metric") { metric_name = next(); metric_named = true; }
       else if(a == "--metric-sol") metric_sol = next();
+      else if(a == "--metric-tensor") metric_tensor = next();
       else if(a == "--metric-mesh") metric_mesh = next();
       else if(a == "--metric-scale") metric_scale = parse_number(next(), "--metric-scale");
       else if(a == "--vertices") vertices = long(parse_number(next(), "--vertices"));
@@ -130,6 +140,10 @@ int main(int argc, char** argv)
       else if(a == "--metric-out") sol_file = next();
       else if(a == "--quiet") quiet = true;
       else if(a == "-h" || a == "--help") { usage(std::cout); return 0; }
+      else if(a == "--version") {
+        std::cout << "lct_mesh_3 (LCT_mesh_optimization) " CGAL_LCT_VERSION ", CGAL " CGAL_VERSION_STR "\n";
+        return 0;
+      }
       else throw Invalid_input_error("unknown option " + a);
     }
     if(int(!box.empty()) + int(!surface_file.empty()) + int(!initial_file.empty()) > 1)
@@ -140,17 +154,26 @@ int main(int argc, char** argv)
     if(!refine && initial_file.empty() && surface_file.empty())
       throw Invalid_input_error("--no-refine keeps the vertex count: it needs --initial (a box start mesh has only its corners)");
     if(metric_sol.empty() != metric_mesh.empty()) throw Invalid_input_error("--metric-sol and --metric-mesh must be given together");
-    if(!metric_sol.empty() && metric_named) throw Invalid_input_error("give --metric or --metric-sol/--metric-mesh, not both");
+    if(int(!metric_sol.empty()) + int(metric_named) + int(!metric_tensor.empty()) > 1)
+      throw Invalid_input_error("give one of --metric, --metric-tensor and --metric-sol/--metric-mesh");
     CGAL::LCT::paper::Any_metric_field_3 metric;
     if(!metric_sol.empty()) {
       if(!(metric_scale > 0) || !std::isfinite(metric_scale)) throw Invalid_input_error("--metric-scale must be positive and finite");
       auto bg = std::make_shared<CGAL::LCT::Interpolated_metric_field_3>(
-        CGAL::LCT::Interpolated_metric_field_3::from_medit(metric_mesh, metric_sol));
+        CGAL::LCT::Interpolated_metric_field_3::from_medit(CGAL::LCT::IO::read_mesh_file(metric_mesh), metric_mesh, metric_sol));
       metric.metric = [bg, metric_scale](const Eigen::Vector3d& p) { return Eigen::Matrix3d(metric_scale * (*bg)(p)); };
       const auto bb = bg->bounding_box();
       for(int k = 0; k < 3; ++k) { metric.lo[k] = bb[2 * k]; metric.hi[k] = bb[2 * k + 1]; }
       metric_name = metric_sol;
       if(!quiet) std::cerr << "lct_mesh_3: metric interpolated from " << metric_sol << " on " << metric_mesh << "\n";
+    } else if(!metric_tensor.empty()) {
+      if(!(metric_scale > 0) || !std::isfinite(metric_scale)) throw Invalid_input_error("--metric-scale must be positive and finite");
+      const std::vector<double> c = parse_list(metric_tensor, 6, "--metric-tensor");
+      Eigen::Matrix3d M;
+      M << c[0], c[1], c[3], c[1], c[2], c[4], c[3], c[4], c[5];
+      const CGAL::LCT::Uniform_metric_field<3> constant(Eigen::Matrix3d(metric_scale * M)); // throws if not SPD
+      metric.metric = [constant](const Eigen::Vector3d& p) { return constant(p); };
+      metric_name = "tensor " + metric_tensor;
     } else {
       metric = CGAL::LCT::paper::named_metric_3(metric_name, metric_scale);
     }
@@ -173,7 +196,7 @@ int main(int argc, char** argv)
     timer.start();
     CGAL::Mesh_optimization_return_code rc;
     if(!initial_file.empty()) {
-      const CGAL::LCT::IO::Medit_mesh mm = CGAL::LCT::IO::read_medit_mesh(initial_file);
+      const CGAL::LCT::IO::Medit_mesh mm = CGAL::LCT::IO::read_mesh_file(initial_file);
       if(mm.tetrahedra.empty()) throw Invalid_input_error(initial_file + ": no Tetrahedra section");
       for(const auto& v : mm.vertices) mesh.points.emplace_back(v[0], v[1], v[2]);
       mesh.tetrahedra = mm.tetrahedra;
@@ -245,7 +268,7 @@ int main(int argc, char** argv)
         mm.tetrahedron_refs = mesh.subdomains;
         mm.triangles = mesh.boundary_faces;
         for(int p : mesh.boundary_patches) mm.triangle_refs.push_back(p + 1);
-        CGAL::LCT::IO::write_medit_mesh(out_file, mm);
+        CGAL::LCT::IO::write_mesh_file(out_file, mm);
       }
     }
     if(!sol_file.empty()) {

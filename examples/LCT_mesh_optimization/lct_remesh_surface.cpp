@@ -3,10 +3,13 @@
 // Exit codes: 0 success, 1 internal failure, 2 bad input (the message names the problem).
 
 #include <CGAL/Polygon_mesh_processing/anisotropic_remeshing.h>
+#include <CGAL/LCT/version.h>
+#include <CGAL/version.h>
 #include <CGAL/LCT/Curvature_metric_field_3.h>
 #include <CGAL/LCT/Quality_report_surface.h>
 #include <CGAL/LCT/IO/Surface_render.h>
 #include <CGAL/LCT/IO/Medit.h>
+#include <CGAL/LCT/IO/Gmsh.h>
 #include <CGAL/LCT/IO/Surface_mesh_input.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -31,7 +34,7 @@ using CGAL::LCT::Invalid_input_error;
 static void usage(std::ostream& os)
 {
   os << "usage: lct_remesh_surface --reference FILE [options]\n"
-        "  --reference FILE        reference surface (OFF, OBJ, PLY, STL or Medit .mesh triangles); its\n"
+        "  --reference FILE        reference surface (OFF, OBJ, PLY, STL, .mesh, Gmsh .msh triangles); its\n"
         "                          curvature tensors give the metric, every vertex is projected onto it\n"
         "  --initial FILE          start mesh (default: the reference, simplified with --vertices)\n"
         "  --vertices N            output vertex count: below the start mesh's count it is simplified to N\n"
@@ -49,13 +52,14 @@ static void usage(std::ostream& os)
         "  --valence-flip-tolerance T  energy cost allowed to valence flips (default 1, negative: none)\n"
         "  --min-quality-target Q  final worst-element pass below this xi (default 0.7, 0: none)\n"
         "  --smoothing K           curvature tensor smoothing iterations (default 2)\n"
-        "  -o OUT                  output (.off, .obj, .ply, .stl or .mesh with feature Edges and Corners)\n"
+        "  -o OUT                  output (.off, .obj, .ply, .stl, or .mesh / Gmsh .msh with feature Edges)\n"
         "  --report OUT.json       quality report (metric space) with the Hausdorff distance\n"
         "  --metric-out OUT.sol    metric tensors at the output vertices (m11 m12 m22 m13 m23 m33)\n"
         "  --svg OUT.svg, --png OUT.png  picture of the result, triangles coloured by xi (blue 0 .. red 1),\n"
         "                          feature edges in magenta (PNG through rsvg-convert; the SVG is kept)\n"
         "  --view X,Y,Z            direction towards the camera of the picture (default 1,0.7,1.3)\n"
-        "  --quiet                 no progress output\n";
+        "  --quiet                 no progress output\n"
+        "  --version               print the version and exit\n";
 }
 
 struct Progress
@@ -128,6 +132,10 @@ int main(int argc, char** argv)
       }
       else if(a == "--quiet") quiet = true;
       else if(a == "-h" || a == "--help") { usage(std::cout); return 0; }
+      else if(a == "--version") {
+        std::cout << "lct_remesh_surface (LCT_mesh_optimization) " CGAL_LCT_VERSION ", CGAL " CGAL_VERSION_STR "\n";
+        return 0;
+      }
       else throw Invalid_input_error("unknown option " + a);
     }
     if(reference_file.empty()) { usage(std::cerr); throw Invalid_input_error("--reference FILE is required"); }
@@ -202,7 +210,7 @@ int main(int argc, char** argv)
       os << head << extra.str() << "}\n";
     }
     if(!out_file.empty()) {
-      if(ends_with(out_file, ".mesh")) {
+      if(ends_with(out_file, ".mesh") || ends_with(out_file, ".msh")) {
         CGAL::LCT::IO::Medit_mesh mm;
         mm.dimension = 3;
         for(const auto& x : p) mm.vertices.push_back({{x[0], x[1], x[2]}});
@@ -211,7 +219,7 @@ int main(int argc, char** argv)
         mm.triangle_refs.assign(f.size(), 0);
         for(auto e : mesh.edges())
           if(ecm[e]) { mm.edges.push_back({{int(mesh.vertex(e, 0)), int(mesh.vertex(e, 1))}}); mm.edge_refs.push_back(1); }
-        CGAL::LCT::IO::write_medit_mesh(out_file, mm);
+        CGAL::LCT::IO::write_mesh_file(out_file, mm);
       } else if(!CGAL::IO::write_polygon_mesh(out_file, mesh, CGAL::parameters::stream_precision(17))) {
         throw Invalid_input_error("cannot write " + out_file);
       }

@@ -8,6 +8,7 @@
 // gmsh program (LCT_GMSH_EXECUTABLE) and the .msh files of lct_mesh_2 (LCT_BIN_DIR).
 
 #include <CGAL/LCT/IO/Gmsh.h>
+#include "io_test_helpers.h"
 
 #include <gtest/gtest.h>
 
@@ -32,6 +33,7 @@ namespace {
 
 using namespace CGAL::LCT;
 using namespace CGAL::LCT::IO;
+using namespace lct_test;
 
 // the fixtures next to this file (see data/gmsh_square.geo and data/gmsh_box.geo)
 std::string data_dir()
@@ -41,68 +43,11 @@ std::string data_dir()
   return (s == std::string::npos ? std::string(".") : f.substr(0, s)) + "/data/";
 }
 
-struct Temp_file
-{
-  std::string path;
-  explicit Temp_file(const std::string& suffix)
-  {
-    static std::atomic<int> counter(0);
-    std::string dir = ::testing::TempDir();
-    if(dir.empty())
-      dir = "/tmp/";
-    if(dir.back() != '/')
-      dir += '/';
-    const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = info ? std::string(info->test_suite_name()) + "_" + info->name() : std::string("gmsh");
-#ifndef _WIN32
-    name += "_" + std::to_string(static_cast<long>(::getpid()));
-#endif
-    name += "_" + std::to_string(counter++);
-    path = dir + "lct_" + name + suffix;
-  }
-  ~Temp_file() { std::remove(path.c_str()); }
-  void write(const std::string& text) const
-  {
-    std::ofstream out(path, std::ios::binary);
-    out << text;
-  }
-};
-
-std::string slurp(const std::string& file)
-{
-  std::ifstream in(file, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-bool file_exists(const std::string& f) { return std::ifstream(f).good(); }
-
 // a string literal with its NUL bytes
 template <std::size_t N>
 std::string bytes(const char (&s)[N])
 {
   return std::string(s, N - 1);
-}
-
-// runs f, expects a File_format_error naming `file` and, if line > 0, that line; returns what()
-std::string expect_format_error(const std::function<void()>& f, const std::string& file, long line)
-{
-  try {
-    f();
-  } catch(const File_format_error& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find(file), std::string::npos) << what;
-    EXPECT_EQ(e.file(), file);
-    if(line > 0) {
-      EXPECT_EQ(e.line(), line) << what;
-      EXPECT_NE(what.find(":" + std::to_string(line) + ":"), std::string::npos) << what;
-    }
-    return what;
-  } catch(const std::exception& e) {
-    ADD_FAILURE() << "expected File_format_error, got another exception: " << e.what();
-    return std::string();
-  }
-  ADD_FAILURE() << "expected File_format_error, nothing thrown";
-  return std::string();
 }
 
 // reads `text` as a .msh file and expects an error on `line` whose message contains `needle`
@@ -114,29 +59,6 @@ void expect_msh_error(const std::string& text, long line, const std::string& nee
   EXPECT_NE(what.find(needle), std::string::npos) << "expected '" << needle << "' in: " << what;
 }
 
-// coordinates equal up to `rel` (0: bit for bit)
-void expect_same(const Medit_mesh& a, const Medit_mesh& b, double rel = 0.)
-{
-  EXPECT_EQ(a.dimension, b.dimension);
-  ASSERT_EQ(a.vertices.size(), b.vertices.size());
-  for(std::size_t i = 0; i < a.vertices.size(); ++i)
-    for(std::size_t k = 0; k < 3; ++k) {
-      if(rel == 0.)
-        EXPECT_EQ(a.vertices[i][k], b.vertices[i][k]) << "vertex " << i << " coordinate " << k;
-      else
-        EXPECT_NEAR(a.vertices[i][k], b.vertices[i][k], rel * (1. + std::abs(a.vertices[i][k])))
-          << "vertex " << i << " coordinate " << k;
-    }
-  EXPECT_EQ(a.vertex_refs, b.vertex_refs);
-  EXPECT_EQ(a.edges, b.edges);
-  EXPECT_EQ(a.edge_refs, b.edge_refs);
-  EXPECT_EQ(a.triangles, b.triangles);
-  EXPECT_EQ(a.triangle_refs, b.triangle_refs);
-  EXPECT_EQ(a.tetrahedra, b.tetrahedra);
-  EXPECT_EQ(a.tetrahedron_refs, b.tetrahedron_refs);
-  EXPECT_EQ(a.corners, b.corners);
-  EXPECT_EQ(a.required_vertices, b.required_vertices);
-}
 
 std::map<int, int> histogram(const std::vector<int>& refs)
 {

@@ -502,6 +502,63 @@ TEST(Volume3_, ToolMeshesABoxAndRejectsBadInput)
   EXPECT_EQ(run_volume_tool("--frobnicate"), 2);
 }
 
+namespace {
+// mean |dx|, |dy|, |dz| over the edges of the tetrahedra of a Medit mesh
+std::array<double, 3> mean_edge_extent(const CGAL::LCT::IO::Medit_mesh& mm)
+{
+  std::set<std::pair<int, int>> edges;
+  for(const auto& t : mm.tetrahedra)
+    for(int i = 0; i < 4; ++i)
+      for(int j = i + 1; j < 4; ++j) edges.insert(std::minmax(t[i], t[j]));
+  std::array<double, 3> s = {{0., 0., 0.}};
+  for(const auto& e : edges)
+    for(int k = 0; k < 3; ++k) s[k] += std::abs(mm.vertices[e.first][k] - mm.vertices[e.second][k]);
+  for(double& x : s) x /= double(edges.size());
+  return s;
+}
+} // namespace
+
+// lct_mesh_3 without a metric file: --metric uniform with --target-edge-length, and a constant
+// anisotropic tensor. The edges must have the asked metric length, and the anisotropy must show in
+// the Euclidean edge extents.
+TEST(Volume3_, ToolMeshesWithAUniformOrAConstantTensorMetric)
+{
+  const std::string out = ::testing::TempDir() + "lct_mesh_3_constant";
+  ASSERT_EQ(run_volume_tool("--metric uniform --target-edge-length 0.2 -o " + out + "_u.mesh"), 0);
+  const CGAL::LCT::IO::Medit_mesh u = CGAL::LCT::IO::read_medit_mesh(out + "_u.mesh");
+  std::vector<P3> pu;
+  for(const auto& v : u.vertices) pu.emplace_back(v[0], v[1], v[2]);
+  const auto qu = CGAL::LCT::compute_quality_report_3(pu, u.tetrahedra, CGAL::LCT::Uniform_metric_field<3>(), 15.);
+  EXPECT_NEAR(qu.edge_length.avg, 0.2, 0.04);
+  EXPECT_EQ(qu.inverted, 0u);
+  EXPECT_EQ(qu.slivers, 0u);
+  for(const auto& v : u.vertices)
+    for(int k = 0; k < 3; ++k) { EXPECT_GE(v[k], -1e-12); EXPECT_LE(v[k], 1. + 1e-12); } // the unit cube
+  const std::array<double, 3> eu = mean_edge_extent(u);
+  EXPECT_NEAR(eu[0] / eu[1], 1., 0.25);
+  EXPECT_NEAR(eu[0] / eu[2], 1., 0.25);
+
+  // M = diag(400, 25, 25): unit edges 0.05 long across x, 0.2 along y and z
+  ASSERT_EQ(run_volume_tool("--metric-tensor 400,0,25,0,0,25 --target-edge-length 1 -o " + out + "_t.mesh"), 0);
+  const CGAL::LCT::IO::Medit_mesh t = CGAL::LCT::IO::read_medit_mesh(out + "_t.mesh");
+  std::vector<P3> pt;
+  for(const auto& v : t.vertices) pt.emplace_back(v[0], v[1], v[2]);
+  const CGAL::LCT::Uniform_metric_field<3> M(M3(Eigen::Vector3d(400., 25., 25.).asDiagonal()));
+  const auto qt = CGAL::LCT::compute_quality_report_3(pt, t.tetrahedra, M, 15.);
+  EXPECT_NEAR(qt.edge_length.avg, 1., 0.2);
+  EXPECT_EQ(qt.inverted, 0u);
+  const std::array<double, 3> et = mean_edge_extent(t);
+  EXPECT_LT(et[0] / et[1], 0.5); // 0.25 for edges that follow the metric exactly
+  EXPECT_LT(et[0] / et[2], 0.5);
+  EXPECT_GT(et[1] / et[2], 0.75);
+  EXPECT_LT(et[1] / et[2], 1.33);
+
+  EXPECT_EQ(run_volume_tool("--metric-tensor 1,2,1,0,0,1"), 2);             // not positive definite
+  EXPECT_EQ(run_volume_tool("--metric-tensor 1,0,1"), 2);                   // six numbers needed
+  EXPECT_EQ(run_volume_tool("--metric-tensor 1,0,1,0,0,nan"), 2);
+  EXPECT_EQ(run_volume_tool("--metric uniform --metric-tensor 1,0,1,0,0,1"), 2); // two metrics
+}
+
 // Three subdomains of the unit cube (x < 1/2; x > 1/2, y < 1/2; x > 1/2, y > 1/2): their
 // interfaces are two half-planes and a quarter-plane meeting on the line x = y = 1/2, and they
 // meet the boundary along non-manifold edges. The whole pipeline (refinement, relaxation, flips,

@@ -78,7 +78,14 @@ public:
   /// with one tensor per vertex
   static Interpolated_metric_field from_medit(const std::string& mesh_file, const std::string& sol_file)
   {
-    const IO::Medit_mesh m = IO::read_medit_mesh(mesh_file);
+    return from_medit(IO::read_medit_mesh(mesh_file), mesh_file, sol_file);
+  }
+
+  /// the same with the background mesh `m` already read (from a Medit or a Gmsh file, for
+  /// instance with `IO::read_mesh_file()`); `mesh_file` names it in the error messages
+  static Interpolated_metric_field from_medit(const IO::Medit_mesh& m, const std::string& mesh_file,
+                                              const std::string& sol_file)
+  {
     if(m.dimension != D) throw File_format_error(mesh_file, 0, "background mesh must be " + std::to_string(D) + "D");
     std::vector<Simplex> simplices;
     if constexpr(D == 2) simplices = m.triangles;

@@ -82,7 +82,7 @@ struct Any_metric_field_3
   Tensor_3 operator()(const Point_3& p) const { return metric(p); }
 };
 
-/// names: fig14, fig15, fig16, fig1r (the metric times `scale`)
+/// names: fig14, fig15, fig16, fig1r, uniform (the identity on the unit cube), the metric times `scale`
 inline Any_metric_field_3 named_metric_3(const std::string& name, double scale = 1.)
 {
   if(!(scale > 0) || !std::isfinite(scale))
@@ -93,7 +93,8 @@ inline Any_metric_field_3 named_metric_3(const std::string& name, double scale =
   else if(name == "fig15") { Fig15_metric m; r.metric = [m, scale](const Point_3& p) { return Tensor_3(scale * m(p)); }; box(1, 11); }
   else if(name == "fig16") { Fig16_metric m; r.metric = [m, scale](const Point_3& p) { return Tensor_3(scale * m(p)); }; box(-1, 1); r.ball = true; }
   else if(name == "fig1r") { Fig1r_metric m; r.metric = [m, scale](const Point_3& p) { return Tensor_3(scale * m(p)); }; box(1, 11); }
-  else throw Invalid_input_error("unknown metric name '" + name + "' (known: fig14, fig15, fig16, fig1r)");
+  else if(name == "uniform") { r.metric = [scale](const Point_3&) { return Tensor_3(scale * Tensor_3::Identity()); }; box(0, 1); }
+  else throw Invalid_input_error("unknown metric name '" + name + "' (known: fig14, fig15, fig16, fig1r, uniform)");
   return r;
 }
 

@@ -6,6 +6,7 @@
 #define CGAL_LCT_IO_SURFACE_MESH_INPUT_H
 
 #include <CGAL/LCT/IO/Medit.h>
+#include <CGAL/LCT/IO/Gmsh.h>
 #include <CGAL/LCT/Curvature_metric_field_3.h>
 #include <CGAL/LCT/internal/Surface_domain.h>
 #include <CGAL/LCT/Exceptions.h>
@@ -23,11 +24,11 @@ namespace IO {
 /*!
   \ingroup PkgLCTIO
   Reads a triangle surface (OFF, OBJ, PLY, STL through \cgal's polygon-soup readers, or the
-  Triangles of a Medit `.mesh`) into a `Surface_mesh`-like mesh `m` (with `clear()`, `add_vertex`,
-  `add_face`, `is_isolated`, `remove_vertex`, `collect_garbage`). The soup is validated before the
-  conversion: non-triangle faces, indices out of range, repeated vertices, degenerate faces,
-  non-manifold edges or vertices and inconsistent orientation throw `Invalid_input_error` naming
-  the file and the element. Isolated vertices are dropped.
+  Triangles of a Medit `.mesh` or a Gmsh `.msh`) into a `Surface_mesh`-like mesh `m` (with
+  `clear()`, `add_vertex`, `add_face`, `is_isolated`, `remove_vertex`, `collect_garbage`). The
+  soup is validated before the conversion: non-triangle faces, indices out of range, repeated
+  vertices, degenerate faces, non-manifold edges or vertices and inconsistent orientation throw
+  `Invalid_input_error` naming the file and the element. Isolated vertices are dropped.
 */
 template <typename SurfaceMesh>
 void read_triangle_surface(const std::string& file, SurfaceMesh& m)
@@ -40,15 +41,15 @@ void read_triangle_surface(const std::string& file, SurfaceMesh& m)
     if(!test) throw Invalid_input_error("cannot open " + file);
   }
   const std::string low = internal::medit_lower(file);
-  if(low.size() >= 5 && low.compare(low.size() - 5, 5, ".mesh") == 0) {
-    const Medit_mesh mm = read_medit_mesh(file);
+  if((low.size() >= 5 && low.compare(low.size() - 5, 5, ".mesh") == 0) || is_gmsh_file_name(file)) {
+    const Medit_mesh mm = read_mesh_file(file);
     for(const auto& v : mm.vertices) p.emplace_back(v[0], v[1], v[2]);
     f = mm.triangles;
   } else {
     std::vector<Point_3> pts;
     std::vector<std::vector<std::size_t>> polys;
     if(!CGAL::IO::read_polygon_soup(file, pts, polys) || pts.empty())
-      throw Invalid_input_error("cannot read " + file + " as a surface (OFF, OBJ, PLY, STL or .mesh)");
+      throw Invalid_input_error("cannot read " + file + " as a surface (OFF, OBJ, PLY, STL, .mesh or .msh)");
     for(const auto& q : pts) p.emplace_back(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
     for(std::size_t i = 0; i < polys.size(); ++i) {
       if(polys[i].size() != 3)
