@@ -1,10 +1,12 @@
 // lct_optimize_cdt_2: optimise a CGAL constrained Delaunay triangulation for an anisotropic
 // metric with CGAL::lct_optimize_mesh_2(). The metric is the Hessian metric of the paper's
 // Example I, u(x, y) = exp((x^2 + y^2) / 10), on the square [-5.5, 5.5]^2 with one interior
-// constraint.
+// constraint. The optimised mesh is not Delaunay, so it goes into a Constrained_triangulation_2
+// (same data structure); the refined CDT is left as it was.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Constrained_triangulation_2.h>
 #include <CGAL/Delaunay_mesh_face_base_2.h>
 #include <CGAL/Delaunay_mesh_size_criteria_2.h>
 #include <CGAL/Delaunay_mesher_2.h>
@@ -20,6 +22,7 @@ typedef CGAL::Triangulation_vertex_base_2<K> Vb;
 typedef CGAL::Delaunay_mesh_face_base_2<K> Fb;   // gives faces is_in_domain()
 typedef CGAL::Triangulation_data_structure_2<Vb, Fb> Tds;
 typedef CGAL::Constrained_Delaunay_triangulation_2<K, Tds> CDT;
+typedef CGAL::Constrained_triangulation_2<K, Tds> CT;    // no Delaunay invariant: holds the result
 typedef CDT::Point Point;
 
 namespace lct = CGAL::LCT::parameters;
@@ -48,17 +51,20 @@ int main()
   };
   const auto metric = CGAL::LCT::make_hessian_metric_field<2>(hessian);
 
-  // At most 20 outer iterations (edge-length regularisation + relaxation), beta = 1.5.
+  // At most 20 outer iterations (edge-length regularisation + relaxation), beta = 1.5; the result
+  // is written into ct.
+  CT ct;
   const CGAL::Mesh_optimization_return_code rc =
-    CGAL::lct_optimize_mesh_2(cdt, metric, lct::number_of_iterations(20).edge_length_ratio(1.5));
+    CGAL::lct_optimize_mesh_2(cdt, ct, metric, lct::number_of_iterations(20).edge_length_ratio(1.5));
 
-  // The triangulation has been rebuilt: count what is in the domain now.
+  // Count what is in the domain now.
   std::size_t in_domain = 0, constrained = 0;
-  for(auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
+  for(auto f = ct.finite_faces_begin(); f != ct.finite_faces_end(); ++f)
     if(f->is_in_domain()) ++in_domain;
-  for(auto e = cdt.finite_edges_begin(); e != cdt.finite_edges_end(); ++e)
-    if(cdt.is_constrained(*e)) ++constrained;
-  std::cout << "optimised mesh: " << cdt.number_of_vertices() << " vertices, " << in_domain
+  for(auto e = ct.finite_edges_begin(); e != ct.finite_edges_end(); ++e)
+    if(ct.is_constrained(*e)) ++constrained;
+  std::cout << "valid:          " << (ct.is_valid() ? "yes" : "no") << "\n";
+  std::cout << "optimised mesh: " << ct.number_of_vertices() << " vertices, " << in_domain
             << " faces in the domain, " << constrained << " constrained edges\n"
             << "return code:    " << int(rc)
             << (rc == CGAL::CONVERGENCE_REACHED ? " (CONVERGENCE_REACHED)" : "") << "\n";

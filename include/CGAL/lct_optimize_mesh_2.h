@@ -9,6 +9,7 @@
 #include <CGAL/LCT/Exceptions.h>
 #include <CGAL/LCT/internal/Optimizer_2.h>
 #include <CGAL/LCT/internal/Domain_2.h>
+#include <CGAL/LCT/internal/Triangulation_2_conversion.h>
 #include <CGAL/LCT/Scaled_metric_field.h>
 #include <CGAL/LCT/Uniform_metric_field.h>
 #include <CGAL/Mesh_optimization_return_code.h>
@@ -71,20 +72,6 @@ Optimizer_options options_from_np(const NP& np)
   o.visitor = [vis](const Iteration_info& i) { vis.after_iteration(i); };
   return o;
 }
-
-// does the face type have is_in_domain() (Delaunay_mesh_face_base_2)?
-template <typename F, typename = void> struct Has_in_domain : std::false_type {};
-template <typename F>
-struct Has_in_domain<F, decltype(void(std::declval<F&>().is_in_domain()))> : std::true_type {};
-
-template <typename FH>
-bool face_in_domain(FH f, std::true_type) { return f->is_in_domain(); }
-template <typename FH>
-bool face_in_domain(FH, std::false_type) { return true; }
-template <typename FH>
-void set_face_in_domain(FH f, bool b, std::true_type) { f->set_in_domain(b); }
-template <typename FH>
-void set_face_in_domain(FH, bool, std::false_type) {}
 
 /// integral of sqrt(det M) over the working mesh (a subdivided midpoint rule per triangle)
 template <typename MetricField>
@@ -222,20 +209,59 @@ mesh_polygon_2(const std::vector<std::vector<Eigen::Vector2d>>& loops, const Met
 
 } // namespace LCT
 
+namespace LCT {
+namespace internal {
+
+template <typename TrIn, typename TrOut, typename MetricField, typename NP>
+Mesh_optimization_return_code lct_optimize_mesh_2_impl(const TrIn& in, TrOut& out, const MetricField& metric, const NP& np)
+{
+  static_assert(Is_triangulation_2<TrIn>::value, "lct_optimize_mesh_2: the input is not a CGAL 2D triangulation");
+  static_assert(Is_triangulation_2<TrOut>::value, "lct_optimize_mesh_2: the output is not a CGAL 2D triangulation");
+  std::vector<Eigen::Vector2d> pts;
+  std::vector<std::array<int, 3>> tris;
+  std::vector<std::array<int, 2>> cons, cons_out;
+  triangulation_2_to_arrays(in, pts, tris, cons);
+  if constexpr(!Is_constrained_triangulation_2<TrOut>::value)
+    convex_border_loop(pts, tris); // the output can hold the result (the border is kept): checked before the work
+  const Mesh_optimization_return_code rc = LCT::optimize_triangle_mesh_2(pts, tris, cons, metric, np, std::vector<int>(), &cons_out);
+  if constexpr(Is_constrained_triangulation_2<TrOut>::value)
+    arrays_to_constrained_triangulation_2(pts, tris, cons_out, out); // constrained: the domain's border and constraints
+  else
+    arrays_to_triangulation_2(pts, tris, out);
+  return rc;
+}
+
+} // namespace internal
+} // namespace LCT
+
 /*!
   \ingroup PkgLCTRef
-  Optimises the in-domain faces of a 2D constrained triangulation for the metric `metric` by
-  locally convex triangulation (Fu et al. 2014): alternating metric edge-length regularisation
-  (split/collapse, ratio \f$ \beta \f$) with Newton relaxation of the vertices and energy-decreasing
-  flips. Constrained edges and the border of the domain are kept; vertices on them slide along
-  the straight input segments; corners stay. Faces are in the domain if the face type has
-  `is_in_domain()` and it returns true (as with `Delaunay_mesh_face_base_2`), otherwise all finite
-  faces are.
+  Optimises the faces of a 2D triangulation for the metric `metric` by locally convex
+  triangulation (Fu et al.\ 2014): alternating metric edge-length regularisation (split/collapse,
+  ratio \f$ \beta \f$) with Newton relaxation of the vertices and energy-decreasing flips, in place.
 
-  The triangulation is rebuilt: vertex and face handles are invalidated, the result is not
-  Delaunay anymore (as after `Tetrahedral_remeshing`), and `cdt.is_valid()` may report so.
+  - On a `Constrained_triangulation_2` (or a class derived from it that is not Delaunay), the faces
+    in the domain are optimised: those whose `is_in_domain()` is true when the face type has it (as
+    with `Delaunay_mesh_face_base_2`), otherwise all finite faces. Constrained edges and the border
+    of the domain are kept; vertices on them slide along the straight input segments; corners stay.
+    Afterwards the object is a valid `Constrained_triangulation_2` (`is_valid()` holds); the faces
+    of the optimised mesh are in the domain, the faces filling holes and concavities are not; the
+    constrained edges are the domain's border, the input constraints and their pieces.
+  - On a `Triangulation_2` of a point set, all finite faces are optimised; the convex hull is the
+    border (its vertices slide along the hull edges, the hull corners stay). Afterwards the object
+    is a valid `Triangulation_2`.
 
-  \tparam CDT a `Constrained_Delaunay_triangulation_2` or `Constrained_triangulation_2`
+  In both cases the triangulation is rebuilt: vertex and face handles are invalidated. Every
+  operation of the class stays available afterwards (`insert()`, `insert_constraint()`, `flip()`,
+  `is_valid()`, ...); the mesh is not Delaunay.
+
+  A `Delaunay_triangulation_2`, `Constrained_Delaunay_triangulation_2` (hence
+  `Constrained_triangulation_plus_2` of one) or `Regular_triangulation_2` cannot hold the result
+  without breaking its invariant (`insert()` and `refine_Delaunay_mesh_2()` would then fail or never
+  return), so this call refuses them at compile time: use the overload with an output triangulation,
+  `lct_optimize_mesh_2(cdt, ct, metric, np)`.
+
+  \tparam Triangulation a `Constrained_triangulation_2` or `Triangulation_2` (not Delaunay)
   \tparam MetricField a model of `MetricField` with dimension 2
 
   \cgalNamedParamsBegin
@@ -278,68 +304,57 @@ mesh_polygon_2(const std::vector<std::vector<Eigen::Vector2d>>& loops, const Met
   \return a `Mesh_optimization_return_code`
   \throws CGAL::LCT::Invalid_input_error on invalid input (non-SPD metric, degenerate face, empty domain)
 */
-template <typename CDT, typename MetricField, typename CGAL_NP_TEMPLATE_PARAMETERS>
+template <typename Triangulation, typename MetricField, typename CGAL_NP_TEMPLATE_PARAMETERS>
 Mesh_optimization_return_code
-lct_optimize_mesh_2(CDT& cdt, const MetricField& metric, const CGAL_NP_CLASS& np = LCT::parameters::default_values())
+lct_optimize_mesh_2(Triangulation& tr, const MetricField& metric, const CGAL_NP_CLASS& np = LCT::parameters::default_values())
 {
-  typedef typename CDT::Face Face;
-  typedef LCT::internal::Has_in_domain<Face> Tag;
-  typedef typename CDT::Vertex_handle Vertex_handle;
-  typedef typename CDT::Geom_traits::Point_2 Point_2;
-  if(cdt.dimension() != 2) throw LCT::Invalid_input_error("lct_optimize_mesh_2: the triangulation has no face (dimension < 2)");
-  std::map<Vertex_handle, int> id;
-  std::vector<Eigen::Vector2d> pts;
-  std::vector<std::array<int, 3>> tris;
-  std::vector<std::array<int, 2>> cons;
-  auto index = [&](Vertex_handle v) {
-    auto it = id.find(v);
-    if(it != id.end()) return it->second;
-    const int i = int(pts.size());
-    id.emplace(v, i);
-    pts.emplace_back(CGAL::to_double(v->point().x()), CGAL::to_double(v->point().y()));
-    return i;
-  };
-  for(auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
-    if(!LCT::internal::face_in_domain(f, Tag())) continue;
-    tris.push_back({{index(f->vertex(0)), index(f->vertex(1)), index(f->vertex(2))}});
-    for(int i = 0; i < 3; ++i)
-      if(cdt.is_constrained(std::make_pair(f, i)))
-        cons.push_back({{index(f->vertex(cdt.ccw(i))), index(f->vertex(cdt.cw(i)))}});
-  }
-  if(tris.empty()) throw LCT::Invalid_input_error("lct_optimize_mesh_2: empty domain (no face in the domain)");
-  std::vector<std::array<int, 2>> cons_out;
-  const Mesh_optimization_return_code rc =
-    LCT::optimize_triangle_mesh_2(pts, tris, cons, metric, np, std::vector<int>(), &cons_out);
-  // rebuild: constrained edges of the result (domain border, input constraints and their pieces)
-  // stay constrained; every other mesh edge is forced by a temporary constraint, then unmarked
-  std::set<std::pair<int, int>> keep;
-  for(const auto& e : cons_out) keep.insert({std::min(e[0], e[1]), std::max(e[0], e[1])});
-  cdt.clear();
-  std::vector<Vertex_handle> vh(pts.size());
-  for(std::size_t i = 0; i < pts.size(); ++i) vh[i] = cdt.insert(Point_2(pts[i][0], pts[i][1]));
-  std::set<std::pair<int, int>> edges;
-  for(const auto& t : tris)
-    for(int k = 0; k < 3; ++k) {
-      const int a = t[k], b = t[(k + 1) % 3];
-      edges.insert({std::min(a, b), std::max(a, b)});
-    }
-  for(const auto& e : edges) cdt.insert_constraint(vh[e.first], vh[e.second]);
-  std::set<std::array<int, 3>> tri_set;
-  for(auto t : tris) { std::sort(t.begin(), t.end()); tri_set.insert(t); }
-  std::map<Vertex_handle, int> nid;
-  for(std::size_t i = 0; i < vh.size(); ++i) nid[vh[i]] = int(i);
-  for(auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
-    std::array<int, 3> k = {{nid[f->vertex(0)], nid[f->vertex(1)], nid[f->vertex(2)]}};
-    std::sort(k.begin(), k.end());
-    LCT::internal::set_face_in_domain(f, tri_set.count(k) > 0, Tag());
-    for(int i = 0; i < 3; ++i) {
-      const int a = nid[f->vertex(cdt.ccw(i))], b = nid[f->vertex(cdt.cw(i))];
-      if(!keep.count({std::min(a, b), std::max(a, b)})) f->set_constraint(i, false);
-    }
-  }
-  for(auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f)
-    if(cdt.is_infinite(f)) LCT::internal::set_face_in_domain(f, false, Tag());
-  return rc;
+  static_assert(!LCT::internal::Has_delaunay_invariant_2<Triangulation>::value,
+                "lct_optimize_mesh_2(tr, metric): a Delaunay, constrained Delaunay or regular triangulation cannot hold the "
+                "optimised mesh, which is not Delaunay. Write the result into a Constrained_triangulation_2 or a "
+                "Triangulation_2: lct_optimize_mesh_2(input, output, metric, np)");
+  static_assert(!LCT::internal::Is_constrained_triangulation_plus_2<Triangulation>::value,
+                "lct_optimize_mesh_2(tr, metric): a Constrained_triangulation_plus_2 cannot hold the optimised mesh (its "
+                "constraint hierarchy would not follow the rebuild). Write the result into a Constrained_triangulation_2: "
+                "lct_optimize_mesh_2(input, output, metric, np)");
+  static_assert(LCT::internal::Is_triangulation_2<Triangulation>::value,
+                "lct_optimize_mesh_2(tr, metric): tr is not a CGAL 2D triangulation");
+  return LCT::internal::lct_optimize_mesh_2_impl(tr, tr, metric, np);
+}
+
+/*!
+  \ingroup PkgLCTRef
+  Optimises the faces of the 2D triangulation `input` (any of `Triangulation_2`,
+  `Delaunay_triangulation_2`, `Constrained_triangulation_2`, `Constrained_Delaunay_triangulation_2`
+  and their derived classes; the faces and constraints taken as in the in-place overload) and writes
+  the result into `output`, a `Constrained_triangulation_2` or a `Triangulation_2` (cleared first).
+  `input` is not modified, so it keeps its invariants: a refined
+  `Constrained_Delaunay_triangulation_2` can be refined again, and the optimised mesh lives in a
+  class with no Delaunay invariant, where every operation stays valid.
+
+  A `Triangulation_2` output holds only meshes of a convex domain without holes (for instance the
+  result of a `Delaunay_triangulation_2` of a point set); other domains need a
+  `Constrained_triangulation_2` output (`Invalid_input_error` otherwise).
+
+  \tparam InputTriangulation a CGAL 2D triangulation
+  \tparam OutputTriangulation a `Constrained_triangulation_2` or `Triangulation_2` (not Delaunay, not a
+  `Constrained_triangulation_plus_2`, whose constraint hierarchy the rebuild would not keep)
+  \tparam MetricField a model of `MetricField` with dimension 2
+  Named parameters: as the in-place overload.
+*/
+template <typename InputTriangulation, typename OutputTriangulation, typename MetricField, typename CGAL_NP_TEMPLATE_PARAMETERS>
+std::enable_if_t<LCT::internal::Is_triangulation_2<OutputTriangulation>::value, Mesh_optimization_return_code>
+lct_optimize_mesh_2(const InputTriangulation& input, OutputTriangulation& output, const MetricField& metric,
+                    const CGAL_NP_CLASS& np = LCT::parameters::default_values())
+{
+  static_assert(!LCT::internal::Has_delaunay_invariant_2<OutputTriangulation>::value,
+                "lct_optimize_mesh_2(input, output, metric): the output cannot be a Delaunay, constrained Delaunay or regular "
+                "triangulation (the optimised mesh is not Delaunay): use a Constrained_triangulation_2 or a Triangulation_2");
+  static_assert(!LCT::internal::Is_constrained_triangulation_plus_2<OutputTriangulation>::value,
+                "lct_optimize_mesh_2(input, output, metric): the output cannot be a Constrained_triangulation_plus_2 (its "
+                "constraint hierarchy would not follow the rebuild): use a Constrained_triangulation_2");
+  if(static_cast<const void*>(&input) == static_cast<const void*>(&output))
+    throw LCT::Invalid_input_error("lct_optimize_mesh_2(input, output, metric): input and output are the same object");
+  return LCT::internal::lct_optimize_mesh_2_impl(input, output, metric, np);
 }
 
 } // namespace CGAL

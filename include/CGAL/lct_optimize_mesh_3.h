@@ -347,6 +347,17 @@ Tetrahedral_mesh_3 tetrahedral_mesh_of(const Triangulation_3<GT, TDS, SLDS>& tr)
   Delaunay) afterwards, and it holds the cells of the complex only (the cells outside the domain
   are dropped; the infinite cells close the domain's boundary).
 
+  What holds afterwards (tested): `c3t3.triangulation().tds().is_valid()`, the base class's
+  `Triangulation_3::is_valid()` (every finite cell positively oriented), `c3t3.is_valid()`, and
+  the complex writes with `CGAL::IO::output_to_medit()` and reads back with
+  `CGAL::IO::read_MEDIT()`. Everything that only walks or reads the complex stays available
+  (iterators, `output_to_medit()`, `convert_to_triangulation_3()` then
+  `tetrahedral_isotropic_remeshing()`, `lct_optimize_mesh_3()` again). What needs the regular
+  (weighted Delaunay) property does not: the regular triangulation's own `is_valid()` (it checks
+  the power spheres), `insert()`, `remove()`, `move()`, `refine_mesh_3()` and the Mesh_3
+  optimisers (`odt_optimize_mesh_3()`, `lloyd_optimize_mesh_3()`, `perturb_mesh_3()`,
+  `exude_mesh_3()`): run them before `lct_optimize_mesh_3()`, never after.
+
   Complexes of several subdomains are supported: the facets in the complex between two cells in
   the complex (the internal interfaces) are constrained like the outer boundary (their vertices
   slide on them, no flip crosses them, each cell keeps its subdomain), and the edges where three
@@ -581,6 +592,9 @@ lct_optimize_mesh_3(C3T3& c3t3, const MeshDomain& /* domain */, const MetricFiel
   the infinite cells close the boundary), it is no longer Delaunay nor regular (do not insert
   points with Delaunay predicates), and when the bases have them, cells keep their subdomain
   index and vertices get their dimension (3 interior, 2 surface, 1 feature curve, 0 corner).
+  `tr.tds().is_valid()` and `Triangulation_3::is_valid()` (positive orientation) hold (tested);
+  a `Delaunay_triangulation_3`'s own `is_valid()`, `insert()`, `remove()` and `move()` rely on the
+  Delaunay property and must not be called afterwards.
 
   Neighbouring cells of two subdomains are separated by an internal interface that is
   constrained like the outer boundary (see `lct_optimize_mesh_3()` on a complex).

@@ -13,8 +13,11 @@
 #include <CGAL/Polyhedral_mesh_domain_with_features_3.h>
 #include <CGAL/Labeled_mesh_domain_3.h>
 #include <CGAL/make_mesh_3.h>
+#include <CGAL/IO/File_medit.h>
 #include <CGAL/Surface_mesh.h>
 #include <gtest/gtest.h>
+
+#include <sstream>
 
 namespace {
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
@@ -90,6 +93,24 @@ TEST(LctOptimizeMesh3_, AfterMakeMesh3TheComplexStaysValidAndImproves)
   EXPECT_EQ(nb, CGAL::LCT::internal::boundary_faces_of(p1, t1).size());
   EXPECT_EQ(c3t3.number_of_vertices_in_complex(), 8u);
   EXPECT_GT(c3t3.number_of_edges_in_complex(), 12u);
+  // valid as the user's classes define it: the data structure, positive orientation of every
+  // finite cell (Triangulation_3::is_valid; the regular triangulation's own is_valid checks the
+  // power spheres, which flips do not keep: documented), the complex
+  EXPECT_TRUE(static_cast<const Tr::Tr_Base&>(c3t3.triangulation()).is_valid());
+  EXPECT_TRUE(c3t3.is_valid());
+  // the complex writes as Medit and reads back: same vertices and cells in the complex
+  {
+    std::stringstream medit;
+    CGAL::IO::output_to_medit(medit, c3t3);
+    Tr back;
+    ASSERT_TRUE(CGAL::IO::read_MEDIT(medit, back));
+    EXPECT_TRUE(back.tds().is_valid());
+    std::size_t in_domain = 0;
+    for(auto c = back.finite_cells_begin(); c != back.finite_cells_end(); ++c)
+      if(c->subdomain_index() != 0) ++in_domain;
+    EXPECT_EQ(in_domain, c3t3.number_of_cells_in_complex());
+    EXPECT_EQ(back.number_of_vertices(), c3t3.triangulation().number_of_vertices());
+  }
   // pure relaxation (the paper's "MMG3D-LCT" mode) on a fresh make_mesh_3 result: vertex count kept
   {
     C3t3 c2 = CGAL::make_mesh_3<C3t3>(domain, criteria, CGAL::parameters::no_perturb(), CGAL::parameters::no_exude());
@@ -132,6 +153,10 @@ CGAL::LCT::Quality_report_3 check_cube_triangulation(const Tr& tr, const Metric&
 {
   EXPECT_EQ(tr.dimension(), 3);
   EXPECT_TRUE(tr.tds().is_valid());
+  // Triangulation_3::is_valid (positive orientation; a Delaunay_triangulation_3's own is_valid
+  // checks the empty spheres, which the result does not keep: documented)
+  typedef CGAL::Triangulation_3<typename Tr::Geom_traits, typename Tr::Triangulation_data_structure> Plain;
+  EXPECT_TRUE(static_cast<const Plain&>(tr).is_valid());
   std::map<typename Tr::Vertex_handle, int> id;
   std::vector<Eigen::Vector3d> pts;
   std::vector<std::array<int, 4>> tets;

@@ -21,6 +21,10 @@
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Delaunay_mesh_face_base_2.h>
 #include <CGAL/Delaunay_mesh_vertex_base_2.h>
+#include <CGAL/Delaunay_mesh_size_criteria_2.h>
+#include <CGAL/Delaunay_mesher_2.h>
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Triangulation_2.h>
 
 #include <gtest/gtest.h>
 
@@ -959,34 +963,36 @@ typedef CGAL::Delaunay_mesh_vertex_base_2<K> Vb;
 typedef CGAL::Delaunay_mesh_face_base_2<K> Fb;
 typedef CGAL::Triangulation_data_structure_2<Vb, Fb> Tds;
 typedef CGAL::Constrained_Delaunay_triangulation_2<K, Tds> CDT;
+typedef CGAL::Constrained_triangulation_2<K, Tds> CT; // no Delaunay invariant: holds the optimised mesh
 
 /// in-domain = odd nesting level (CGAL 5.5.1 has no mark_domain_in_triangulation)
-void mark_domain(CDT& cdt)
+template <typename Tr>
+void mark_domain(Tr& cdt)
 {
-  std::map<CDT::Face_handle, int> level;
+  std::map<typename Tr::Face_handle, int> level;
   for(auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) level[f] = -1;
-  std::list<CDT::Edge> border;
-  auto flood = [&](CDT::Face_handle start, int index) {
+  std::list<typename Tr::Edge> border;
+  auto flood = [&](typename Tr::Face_handle start, int index) {
     if(level[start] != -1) return;
-    std::list<CDT::Face_handle> queue{start};
+    std::list<typename Tr::Face_handle> queue{start};
     while(!queue.empty()) {
-      CDT::Face_handle fh = queue.front();
+      typename Tr::Face_handle fh = queue.front();
       queue.pop_front();
       if(level[fh] != -1) continue;
       level[fh] = index;
       for(int i = 0; i < 3; i++) {
-        CDT::Face_handle n = fh->neighbor(i);
+        typename Tr::Face_handle n = fh->neighbor(i);
         if(level[n] != -1) continue;
-        if(cdt.is_constrained(CDT::Edge(fh, i))) border.push_back(CDT::Edge(fh, i));
+        if(cdt.is_constrained(typename Tr::Edge(fh, i))) border.push_back(typename Tr::Edge(fh, i));
         else queue.push_back(n);
       }
     }
   };
   flood(cdt.infinite_face(), 0);
   while(!border.empty()) {
-    CDT::Edge e = border.front();
+    typename Tr::Edge e = border.front();
     border.pop_front();
-    CDT::Face_handle n = e.first->neighbor(e.second);
+    typename Tr::Face_handle n = e.first->neighbor(e.second);
     if(level[n] == -1) flood(n, level[e.first] + 1);
   }
   for(auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->set_in_domain(level[f] % 2 == 1);
@@ -1010,9 +1016,10 @@ bool on_holed_square_border(const P2& p)
   return on_square(0, 4) || on_square(1.5, 2.5);
 }
 
-CDT make_holed_cdt(bool interior_points)
+template <typename Tr = CDT>
+Tr make_holed_cdt(bool interior_points)
 {
-  CDT cdt;
+  Tr cdt;
   const std::vector<K::Point_2> outer = {{0, 0}, {4, 0}, {4, 4}, {0, 4}};
   const std::vector<K::Point_2> hole = {{1.5, 1.5}, {2.5, 1.5}, {2.5, 2.5}, {1.5, 2.5}};
   cdt.insert_constraint(outer.begin(), outer.end(), true);
@@ -1031,7 +1038,8 @@ CDT make_holed_cdt(bool interior_points)
   return cdt;
 }
 
-void check_cdt(const CDT& cdt)
+template <typename Tr>
+void check_cdt(const Tr& cdt)
 {
   double area = 0;
   std::size_t in = 0;
@@ -1047,19 +1055,20 @@ void check_cdt(const CDT& cdt)
       for(int i = 0; i < 3; ++i) {
         const auto n = f->neighbor(i);
         if(cdt.is_infinite(n) || !n->is_in_domain()) {
-          EXPECT_TRUE(cdt.is_constrained(CDT::Edge(f, i))) << "domain border edge not constrained"; }
+          EXPECT_TRUE(cdt.is_constrained(typename Tr::Edge(f, i))) << "domain border edge not constrained"; }
       }
     } else {
       EXPECT_FALSE(in_holed_square(ctr)) << "face in the domain not marked: " << ctr.transpose();
     }
     for(int i = 0; i < 3; ++i)
-      if(cdt.is_constrained(CDT::Edge(f, i))) {
+      if(cdt.is_constrained(typename Tr::Edge(f, i))) {
         EXPECT_TRUE(on_holed_square_border(to_p2(f->vertex(cdt.ccw(i))->point())));
         EXPECT_TRUE(on_holed_square_border(to_p2(f->vertex(cdt.cw(i))->point())));
       }
   }
   EXPECT_GT(in, 0u);
   EXPECT_NEAR(area, 15., 1e-9);
+  EXPECT_TRUE(cdt.is_valid());
   for(auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f)
     if(cdt.is_infinite(f)) { EXPECT_FALSE(f->is_in_domain()); }
 }
@@ -1070,19 +1079,21 @@ TEST(Optimizer2_Api, LctOptimizeMesh2RefinesCdt)
   ASSERT_EQ(cdt.number_of_vertices(), 8u);
   check_cdt(cdt);
   const Uniform_metric_field<2> metric(M2::Identity() * 9.);
-  const auto rc = CGAL::lct_optimize_mesh_2(cdt, metric);
+  CT ct; // the CDT cannot hold the (non-Delaunay) result: it goes into a constrained triangulation
+  const auto rc = CGAL::lct_optimize_mesh_2(cdt, ct, metric);
   EXPECT_NE(rc, CGAL::MESH_OPTIMIZATION_UNKNOWN_ERROR);
-  EXPECT_GT(cdt.number_of_vertices(), 100u); // ~ 1.155 * 9 * 15
-  check_cdt(cdt);
+  EXPECT_EQ(cdt.number_of_vertices(), 8u); // the input is untouched
+  EXPECT_GT(ct.number_of_vertices(), 100u); // ~ 1.155 * 9 * 15
+  check_cdt(ct);
   std::vector<P2> pts;
-  for(auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) pts.push_back(to_p2(v->point()));
+  for(auto v = ct.finite_vertices_begin(); v != ct.finite_vertices_end(); ++v) pts.push_back(to_p2(v->point()));
   for(const P2& c : {P2(0, 0), P2(4, 0), P2(4, 4), P2(0, 4), P2(1.5, 1.5), P2(2.5, 1.5), P2(2.5, 2.5), P2(1.5, 2.5)})
     EXPECT_TRUE(has_vertex(pts, c, 0.)) << c.transpose();
 }
 
 TEST(Optimizer2_Api, LctOptimizeMesh2RelaxationOnlyKeepsVertices)
 {
-  CDT cdt = make_holed_cdt(true);
+  CT cdt = make_holed_cdt<CT>(true); // in place: a constrained triangulation has no Delaunay invariant
   const std::size_t nv = cdt.number_of_vertices();
   ASSERT_GT(nv, 40u);
   std::vector<P2> before;
@@ -1102,7 +1113,7 @@ TEST(Optimizer2_Api, LctOptimizeMesh2RelaxationOnlyKeepsVertices)
 
 TEST(Optimizer2_Api, LctOptimizeMesh2ThrowsOnEmptyTriangulation)
 {
-  CDT cdt;
+  CT cdt;
   EXPECT_THROW(CGAL::lct_optimize_mesh_2(cdt, Uniform_metric_field<2>()), Invalid_input_error);
   cdt.insert(K::Point_2(0, 0));
   cdt.insert(K::Point_2(1, 0));
@@ -1111,6 +1122,124 @@ TEST(Optimizer2_Api, LctOptimizeMesh2ThrowsOnEmptyTriangulation)
   cdt.insert(K::Point_2(0, 1));
   for(auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->set_in_domain(false);
   EXPECT_THROW(CGAL::lct_optimize_mesh_2(cdt, Uniform_metric_field<2>()), Invalid_input_error);
+}
+
+// The flow of a CGAL user: refine a CDT with Mesh_2, optimise it for a metric, then keep using
+// CGAL on both objects. The input CDT is untouched and can be refined again (before this design,
+// refine_Delaunay_mesh_2 after an in-place optimisation never returned); the output is a valid
+// constrained triangulation where insert() works; a CDT rebuilt from the output's vertices and
+// constraints refines too.
+TEST(Optimizer2_Api, CgalAlgorithmsStillWorkOnBothTriangulationsAfterwards)
+{
+  CDT cdt = make_holed_cdt(false);
+  CGAL::refine_Delaunay_mesh_2(cdt, CGAL::Delaunay_mesh_size_criteria_2<CDT>(0.125, 0.3));
+  ASSERT_TRUE(cdt.is_valid());
+  const std::size_t n_in = cdt.number_of_vertices();
+  std::mt19937 rng(57);
+  const Rotating_metric metric = random_metric(rng, 20.);
+  CT ct;
+  CGAL::lct_optimize_mesh_2(cdt, ct, metric, lct::number_of_iterations(10));
+  EXPECT_EQ(cdt.number_of_vertices(), n_in);
+  EXPECT_TRUE(cdt.is_valid());
+  check_cdt(ct); // includes ct.is_valid()
+  // the input refines further
+  CGAL::refine_Delaunay_mesh_2(cdt, CGAL::Delaunay_mesh_size_criteria_2<CDT>(0.125, 0.15));
+  EXPECT_GT(cdt.number_of_vertices(), n_in);
+  EXPECT_TRUE(cdt.is_valid());
+  // the output: a CDT of its vertices and constraints, refined
+  CDT again;
+  for(auto e = ct.finite_edges_begin(); e != ct.finite_edges_end(); ++e)
+    if(ct.is_constrained(*e))
+      again.insert_constraint(e->first->vertex(ct.ccw(e->second))->point(), e->first->vertex(ct.cw(e->second))->point());
+  for(auto v = ct.finite_vertices_begin(); v != ct.finite_vertices_end(); ++v) again.insert(v->point());
+  const std::size_t n_again = again.number_of_vertices();
+  EXPECT_EQ(n_again, ct.number_of_vertices());
+  CGAL::refine_Delaunay_mesh_2(again, CGAL::Delaunay_mesh_size_criteria_2<CDT>(0.125, 0.1));
+  EXPECT_GT(again.number_of_vertices(), n_again);
+  EXPECT_TRUE(again.is_valid());
+  // insertion into the output keeps it valid
+  ct.insert(K::Point_2(0.7, 0.3));
+  ct.insert_constraint(K::Point_2(0.2, 3.1), K::Point_2(1.1, 3.7));
+  EXPECT_TRUE(ct.is_valid());
+  EXPECT_THROW(CGAL::lct_optimize_mesh_2(ct, ct, metric), Invalid_input_error); // same object
+}
+
+// A plain Triangulation_2 and a Delaunay_triangulation_2 of a point set: the convex hull is the
+// border, its corners stay, the other hull vertices stay on the hull.
+TEST(Optimizer2_Api, TriangulationsOfAPointSet)
+{
+  typedef CGAL::Triangulation_2<K> T2;
+  typedef CGAL::Delaunay_triangulation_2<K> DT;
+  std::mt19937 rng(58);
+  std::uniform_real_distribution<double> U(0.05, 0.95);
+  std::vector<K::Point_2> pts = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.5, 0}, {1, 0.25}};
+  for(int i = 0; i < 60; ++i) pts.emplace_back(U(rng), U(rng));
+  const Uniform_metric_field<2> metric(M2(Eigen::Vector2d(400., 100.).asDiagonal()));
+  auto on_hull = [](const K::Point_2& p) {
+    return std::abs(p.x()) < 1e-12 || std::abs(p.x() - 1) < 1e-12 || std::abs(p.y()) < 1e-12 || std::abs(p.y() - 1) < 1e-12;
+  };
+  auto check = [&](const T2& t, std::size_t min_vertices) {
+    EXPECT_TRUE(t.is_valid());
+    EXPECT_GE(t.number_of_vertices(), min_vertices);
+    double area = 0;
+    std::vector<P2> vs;
+    for(auto f = t.finite_faces_begin(); f != t.finite_faces_end(); ++f)
+      area += CGAL::area(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point());
+    EXPECT_NEAR(area, 1., 1e-9);
+    for(auto v = t.finite_vertices_begin(); v != t.finite_vertices_end(); ++v) vs.push_back(to_p2(v->point()));
+    for(const P2& c : {P2(0, 0), P2(1, 0), P2(1, 1), P2(0, 1)}) EXPECT_TRUE(has_vertex(vs, c, 0.)) << c.transpose();
+    auto c = t.incident_vertices(t.infinite_vertex()), done = c;
+    do { EXPECT_TRUE(on_hull(c->point())) << c->point(); } while(++c != done);
+    std::vector<P2> q;
+    std::vector<std::array<int, 3>> tri;
+    std::map<T2::Vertex_handle, int> id;
+    for(auto v = t.finite_vertices_begin(); v != t.finite_vertices_end(); ++v) { id[v] = int(q.size()); q.push_back(to_p2(v->point())); }
+    for(auto f = t.finite_faces_begin(); f != t.finite_faces_end(); ++f)
+      tri.push_back({{id[f->vertex(0)], id[f->vertex(1)], id[f->vertex(2)]}});
+    return CGAL::LCT::compute_quality_report_2(q, tri, metric);
+  };
+  // in place on a plain Triangulation_2 (CGAL's incremental triangulation: many thin triangles)
+  T2 t2;
+  t2.insert(pts.begin(), pts.end());
+  CGAL::lct_optimize_mesh_2(t2, metric);
+  const auto q1 = check(t2, 150); // about 1.155 * sqrt(det M) = 231 for a unit edge length
+  EXPECT_GT(q1.xi.min, 0.5);
+  // a Delaunay triangulation into a Triangulation_2, vertex count kept
+  DT dt;
+  dt.insert(pts.begin(), pts.end());
+  T2 out;
+  CGAL::lct_optimize_mesh_2(dt, out, metric, lct::relaxation_only(true));
+  EXPECT_EQ(out.number_of_vertices(), pts.size());
+  check(out, pts.size());
+  EXPECT_TRUE(dt.is_valid());
+  // a triangle with slanted sides: border vertices inserted and sliding on them are on the hull up
+  // to rounding only, and the output must still be a valid Triangulation_2
+  {
+    std::vector<K::Point_2> tp = {{0, 0}, {1, 0}, {0.3, 0.9}};
+    for(int i = 0; i < 30; ++i) {
+      const double a = U(rng), b = U(rng) * (1 - a);
+      tp.emplace_back(a * 1. + b * 0.3, b * 0.9);
+    }
+    DT tdt;
+    tdt.insert(tp.begin(), tp.end());
+    T2 tout;
+    CGAL::lct_optimize_mesh_2(tdt, tout, metric);
+    EXPECT_TRUE(tout.is_valid());
+    EXPECT_GT(tout.number_of_vertices(), 50u);
+    std::size_t on_slanted = 0;
+    auto c = tout.incident_vertices(tout.infinite_vertex()), done = c;
+    do {
+      const K::Point_2& p = c->point();
+      const double d1 = std::abs(0.9 * p.x() - 0.3 * p.y()) / std::hypot(0.9, 0.3);          // side (0,0)-(0.3,0.9)
+      const double d2 = std::abs(0.9 * (p.x() - 1) + 0.7 * p.y()) / std::hypot(0.9, 0.7);    // side (1,0)-(0.3,0.9)
+      EXPECT_LT(std::min({d1, d2, std::abs(p.y())}), 1e-12) << p;
+      if(std::min(d1, d2) < 1e-12 && p.y() > 1e-9) ++on_slanted;
+    } while(++c != done);
+    EXPECT_GT(on_slanted, 4u);
+  }
+  // a mesh with a hole does not fit a Triangulation_2 (it needs constraints)
+  const CDT holed = make_holed_cdt(false);
+  EXPECT_THROW(CGAL::lct_optimize_mesh_2(holed, out, metric, lct::number_of_iterations(1)), Invalid_input_error);
 }
 
 // ------------------------------------------------------------------------------------------ 6. bad input
@@ -1265,7 +1394,8 @@ TEST(Optimizer2_BadInput, NonSpdMetrics)
     std::vector<P2> out;
     EXPECT_THROW(mesh_polygon_2(unit_square(), *metric, out, tris), Invalid_input_error);
     CDT cdt = make_holed_cdt(false);
-    EXPECT_THROW(CGAL::lct_optimize_mesh_2(cdt, *metric), Invalid_input_error);
+    CT ct;
+    EXPECT_THROW(CGAL::lct_optimize_mesh_2(cdt, ct, *metric), Invalid_input_error);
   }
   // NaN only in a thin band that vertices may or may not hit: an Invalid_input_error or nothing
   const Raw_metric band{[](const P2& p) {
@@ -1310,8 +1440,8 @@ TEST(Optimizer2_BadInput, NamedParametersOutOfRange)
   std::vector<P2> out;
   std::vector<std::array<int, 3>> tris;
   EXPECT_THROW(mesh_polygon_2(unit_square(), metric, out, tris, lct::edge_length_ratio(0.5)), Invalid_input_error);
-  CDT cdt = make_holed_cdt(false);
-  EXPECT_THROW(CGAL::lct_optimize_mesh_2(cdt, metric, lct::quality_guard(2.)), Invalid_input_error);
+  CT ct = make_holed_cdt<CT>(false);
+  EXPECT_THROW(CGAL::lct_optimize_mesh_2(ct, metric, lct::quality_guard(2.)), Invalid_input_error);
 }
 
 // ------------------------------------------------------------------------------------------ 7. named parameters
