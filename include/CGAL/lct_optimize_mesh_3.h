@@ -544,6 +544,23 @@ lct_optimize_mesh_3(C3T3& c3t3, const MeshDomain& /* domain */, const MetricFiel
     if(a < 0 || bb < 0 || it == curve_of.end()) continue;
     c3t3.add_to_complex(vh[a + 1], vh[bb + 1], it->second);
   }
+  // Mesh_3's protecting balls: c3t3.is_valid() asks the balls (weights) of the two ends of every
+  // edge in the complex to intersect, i.e. the balls to cover the curves. One radius for all
+  // feature vertices, 0.505 times the longest feature edge, does (the balls no longer keep other
+  // vertices out, which only the regular triangulation, not kept anyway, would need).
+  {
+    double longest = 0.;
+    for(auto e = c3t3.edges_in_complex_begin(); e != c3t3.edges_in_complex_end(); ++e)
+      longest = (std::max)(longest, std::sqrt(CGAL::to_double(CGAL::squared_distance(
+                                      tr.geom_traits().construct_point_3_object()(tr.point(e->first, e->second)),
+                                      tr.geom_traits().construct_point_3_object()(tr.point(e->first, e->third))))));
+    const double w = 0.505 * longest * 0.505 * longest;
+    for(auto e = c3t3.edges_in_complex_begin(); e != c3t3.edges_in_complex_end(); ++e)
+      for(const Vertex_handle h : {e->first->vertex(e->second), e->first->vertex(e->third)}) {
+        const Bare_point p = tr.geom_traits().construct_point_3_object()(tr.point(h));
+        h->set_point(typename Tr::Point(p, w));
+      }
+  }
   for(std::size_t i = 0; i < old_index.size(); ++i) {
     const int v = old_index[i];
     const Vertex_handle h = vh[i + 1];

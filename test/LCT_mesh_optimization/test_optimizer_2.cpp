@@ -1132,7 +1132,8 @@ TEST(Optimizer2_Api, LctOptimizeMesh2ThrowsOnEmptyTriangulation)
 TEST(Optimizer2_Api, CgalAlgorithmsStillWorkOnBothTriangulationsAfterwards)
 {
   CDT cdt = make_holed_cdt(false);
-  CGAL::refine_Delaunay_mesh_2(cdt, CGAL::Delaunay_mesh_size_criteria_2<CDT>(0.125, 0.3));
+  const std::vector<K::Point_2> hole_seed = {K::Point_2(2, 2)}; // the hole is not meshed
+  CGAL::refine_Delaunay_mesh_2(cdt, hole_seed.begin(), hole_seed.end(), CGAL::Delaunay_mesh_size_criteria_2<CDT>(0.125, 0.3));
   ASSERT_TRUE(cdt.is_valid());
   const std::size_t n_in = cdt.number_of_vertices();
   std::mt19937 rng(57);
@@ -1143,7 +1144,7 @@ TEST(Optimizer2_Api, CgalAlgorithmsStillWorkOnBothTriangulationsAfterwards)
   EXPECT_TRUE(cdt.is_valid());
   check_cdt(ct); // includes ct.is_valid()
   // the input refines further
-  CGAL::refine_Delaunay_mesh_2(cdt, CGAL::Delaunay_mesh_size_criteria_2<CDT>(0.125, 0.15));
+  CGAL::refine_Delaunay_mesh_2(cdt, hole_seed.begin(), hole_seed.end(), CGAL::Delaunay_mesh_size_criteria_2<CDT>(0.125, 0.15));
   EXPECT_GT(cdt.number_of_vertices(), n_in);
   EXPECT_TRUE(cdt.is_valid());
   // the output: a CDT of its vertices and constraints, refined
@@ -1154,7 +1155,7 @@ TEST(Optimizer2_Api, CgalAlgorithmsStillWorkOnBothTriangulationsAfterwards)
   for(auto v = ct.finite_vertices_begin(); v != ct.finite_vertices_end(); ++v) again.insert(v->point());
   const std::size_t n_again = again.number_of_vertices();
   EXPECT_EQ(n_again, ct.number_of_vertices());
-  CGAL::refine_Delaunay_mesh_2(again, CGAL::Delaunay_mesh_size_criteria_2<CDT>(0.125, 0.1));
+  CGAL::refine_Delaunay_mesh_2(again, hole_seed.begin(), hole_seed.end(), CGAL::Delaunay_mesh_size_criteria_2<CDT>(0.125, 0.1));
   EXPECT_GT(again.number_of_vertices(), n_again);
   EXPECT_TRUE(again.is_valid());
   // insertion into the output keeps it valid

@@ -243,6 +243,11 @@ void arrays_to_triangulation_2(const std::vector<Eigen::Vector2d>& pts, const st
   tr.clear();
   auto& tds = tr.tds();
   const Vertex_handle inf = tr.infinite_vertex();
+  { // clear() leaves the face of the dimension -1 data structure: remove it
+    std::vector<Face_handle> stray;
+    for(auto f = tds.faces().begin(); f != tds.faces().end(); ++f) stray.push_back(f); // faces_begin() is empty below dimension 2
+    for(const Face_handle& f : stray) tds.delete_face(f);
+  }
   std::vector<Vertex_handle> vh(pts.size());
   for(std::size_t i = 0; i < pts.size(); ++i) {
     vh[i] = tds.create_vertex();
