@@ -91,6 +91,23 @@ def test_optimize_volume_with_subdomains():
     assert set(np.unique(refined.subdomains)) == {1, 2}
 
 
+def test_make_mesh_3_ball_matches_lct_mesh_3(tmp_path):
+    """a tetrahedral mesh as CGAL's make_mesh_3 makes them (data/3d/ball_make_mesh_3.mesh: the unit
+    ball, 249 vertices, slivers), read with meshio and relaxed: the same result as
+    lct_mesh_3 --initial ... --no-refine, and every sliver gone"""
+    from conftest import DATA
+    f = DATA / "3d" / "ball_make_mesh_3.mesh"
+    m = lct.read(f)
+    before = lct.quality_volume(m.points, m.tetrahedra, "uniform", metric_scale=8)
+    r = lct.optimize_volume(m.points, m.tetrahedra, "uniform", metric_scale=8, subdomains=m.subdomains,
+                            relaxation_only=True)
+    assert len(r.points) == len(m.points)
+    assert r.report["inverted"] == 0 and r.report["slivers"] == 0 < before["slivers"]
+    assert r.report["dihedral_min"]["min"] > before["dihedral_min"]["min"] + 10
+    ref = run_tool("lct_mesh_3", ["--initial", f, "--metric", "uniform", "--metric-scale", 8, "--no-refine"], tmp_path)
+    assert_same_report(r.report, ref, KEYS)
+
+
 def test_bad_volumes():
     p = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1.0]])
     with pytest.raises(ValueError, match="inverted"):
