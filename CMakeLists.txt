@@ -95,6 +95,6 @@ if(LCT_BUILD_DOC)
   # CI builds the manual through the test suite: any Doxygen warning fails this test
   if(LCT_BUILD_TESTS AND DOXYGEN_FOUND)
     add_test(NAME Doc.ManualBuildsWithoutWarnings COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target doc)
-    set_tests_properties(Doc.ManualBuildsWithoutWarnings PROPERTIES TIMEOUT 600)
+    set_tests_properties(Doc.ManualBuildsWithoutWarnings PROPERTIES TIMEOUT 600 RESOURCE_LOCK lct_build_tree)
   endif()
 endif()

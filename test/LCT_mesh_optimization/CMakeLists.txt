@@ -30,4 +30,5 @@ target_link_libraries(compile_fail_optimize_cdt_in_place PRIVATE CGAL::LCT)
 add_test(NAME CompileFail.OptimizeCdtInPlace
          COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target compile_fail_optimize_cdt_in_place)
 set_tests_properties(CompileFail.OptimizeCdtInPlace PROPERTIES
-  PASS_REGULAR_EXPRESSION "cannot hold the optimised mesh, which is not Delaunay" TIMEOUT 600)
+  PASS_REGULAR_EXPRESSION "cannot hold the optimised mesh, which is not Delaunay" TIMEOUT 600
+  RESOURCE_LOCK lct_build_tree) # one cmake --build at a time in the build tree
