@@ -7,7 +7,7 @@
 
 #include <CGAL/LCT/Named_function_parameters.h>
 #include <CGAL/LCT/Exceptions.h>
-#include <CGAL/LCT/internal/Optimizer_2.h>
+#include <CGAL/LCT/internal/Triangle_optimizer.h>
 #include <CGAL/LCT/internal/Domain_2.h>
 #include <CGAL/LCT/internal/Triangulation_2_conversion.h>
 #include <CGAL/LCT/Scaled_metric_field.h>

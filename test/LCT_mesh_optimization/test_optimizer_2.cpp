@@ -3,8 +3,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s)     : LCT_mesh_optimization contributors
 
-// Property tests of the 2D working mesh (internal/Triangle_mesh_2.h, internal/Domain_2.h), of the
-// drivers of Sections 3.3-3.4 (internal/Optimizer_2.h) and of the public entry points
+// Property tests of the 2D working mesh (internal/Triangle_mesh.h, internal/Domain_2.h), of the
+// drivers of Sections 3.3-3.4 (internal/Triangle_optimizer.h) and of the public entry points
 // (lct_optimize_mesh_2.h): mesh consistency under random local operations, energy never
 // increasing, no inverted triangle, boundary kept, edge-length regularisation, bad input, and
 // every named parameter having an effect.
@@ -14,8 +14,8 @@
 #include <CGAL/LCT/Uniform_metric_field.h>
 #include <CGAL/LCT/Quality_report_2.h>
 #include <CGAL/LCT/internal/Domain_2.h>
-#include <CGAL/LCT/internal/Optimizer_2.h>
-#include <CGAL/LCT/internal/Triangle_mesh_2.h>
+#include <CGAL/LCT/internal/Triangle_optimizer.h>
+#include <CGAL/LCT/internal/Triangle_mesh.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>

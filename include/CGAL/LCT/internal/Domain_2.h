@@ -9,7 +9,7 @@
 // CGAL constrained Delaunay triangulation of the boundary vertices (the paper's initial mesh),
 // or from a given triangulation (points + triangles); and exporting it back to arrays.
 
-#include <CGAL/LCT/internal/Triangle_mesh_2.h>
+#include <CGAL/LCT/internal/Triangle_mesh.h>
 #include <CGAL/LCT/internal/metric_tensors.h>
 #include <CGAL/LCT/Exceptions.h>
 
