@@ -8,6 +8,7 @@
 #include <CGAL/lct_optimize_mesh_2.h> // Null_visitor, Iteration_info, options_from_np
 #include <CGAL/LCT/Named_function_parameters.h>
 #include <CGAL/LCT/Exceptions.h>
+#include <CGAL/LCT/internal/Mesh_domain_projection_3.h>
 #include <CGAL/LCT/internal/Tet_domain_3.h>
 #include <CGAL/LCT/internal/Tet_optimizer_3.h>
 #include <CGAL/Mesh_optimization_return_code.h>
@@ -336,9 +337,22 @@ Tetrahedral_mesh_3 tetrahedral_mesh_of(const Triangulation_3<GT, TDS, SLDS>& tr)
   LCT optimisation of the tetrahedra of a `Mesh_complex_3_in_triangulation_3` (for example the
   result of `make_mesh_3()`), in the style of `odt_optimize_mesh_3()`: the cells in the complex are
   optimised as by `LCT::optimize_tetrahedral_mesh()` (same named parameters) and written back.
-  The boundary is a copy of the complex's boundary facets: surface vertices slide on it
-  (projected through AABB trees, one per surface patch), vertices of the complex's 1D features and
-  of sharp boundary edges slide along them, corners stay.
+  Boundary vertices slide on the surface of `domain` (a `MeshDomain_3`), and the boundary
+  vertices that edge splits and sliver perturbations create or move are put on it: for a
+  `Polyhedral_mesh_domain_3` or `Polyhedral_mesh_domain_with_features_3` (any domain with
+  `project_on_surface()`), the closest point of the input polyhedra; for any other domain
+  (`Labeled_mesh_domain_3`, implicit functions, images), the point where the domain's labeling
+  changes on a segment through the vertex along the facet normal, found with
+  `construct_intersection_object()` and refined by bisection on `is_in_domain_object()` to
+  \f$10^{-11}\f$ of the bounding-box diagonal (finer than the domain's `relative_error_bound`);
+  where no change is found within a few local edge lengths, the vertex is projected onto the
+  complex's boundary facets instead (counted in `projection_fallbacks` of the statistics).
+  Vertices of the complex's 1D features slide along the domain's curves when the domain is a
+  `MeshDomainWithFeatures_3` (`signed_geodesic_distance()`, `construct_point_on_curve()`), else
+  along the polylines of the complex's feature edges, as do vertices of sharp boundary edges that
+  are not curves of the complex; corners stay. The boundary facets of the complex (one AABB tree
+  per surface patch) give the tangent planes, the tolerance of boundary changes
+  (`geometric_tolerance`) is measured to the domain's surface.
 
   The bookkeeping of the complex is rebuilt: subdomain indices of the cells, surface patch indices
   of the boundary facets (new facets inherit the index of the facet they come from), curve
@@ -368,7 +382,7 @@ Tetrahedral_mesh_3 tetrahedral_mesh_of(const Triangulation_3<GT, TDS, SLDS>& tr)
 */
 template <typename C3T3, typename MeshDomain, typename MetricField, typename CGAL_NP_TEMPLATE_PARAMETERS>
 std::enable_if_t<LCT::internal::is_c3t3<C3T3>::value, Mesh_optimization_return_code>
-lct_optimize_mesh_3(C3T3& c3t3, const MeshDomain& /* domain */, const MetricField& metric,
+lct_optimize_mesh_3(C3T3& c3t3, const MeshDomain& domain, const MetricField& metric,
                                                   const CGAL_NP_CLASS& np = parameters::default_values(),
                                                   LCT::Volume_statistics* stats = nullptr)
 {
@@ -486,7 +500,7 @@ lct_optimize_mesh_3(C3T3& c3t3, const MeshDomain& /* domain */, const MetricFiel
     fixed[compact[it->second]] = 1;
     corner_of[compact[it->second]] = c3t3.corner_index(v);
   }
-  const LCT::internal::Volume_boundary_3 b = LCT::internal::build_volume_boundary(bp, bf, feature_angle, features, fixed, true);
+  LCT::internal::Volume_boundary_3 b = LCT::internal::build_volume_boundary(bp, bf, feature_angle, features, fixed, true);
   // our patch -> the complex's patch, our curve -> the complex's curve (if it is one)
   std::map<int, Surface_patch_index> patch_of;
   for(std::size_t f = 0; f < bf.size(); ++f) patch_of[b.face_patch[f]] = bf_patch[f];
@@ -495,10 +509,14 @@ lct_optimize_mesh_3(C3T3& c3t3, const MeshDomain& /* domain */, const MetricFiel
     const auto it = complex_curve.find(e.first);
     if(it != complex_curve.end()) curve_of[e.second] = it->second;
   }
+  // boundary vertices that move or are created land on the domain's own surface and curves
+  const auto fallbacks = std::make_shared<std::size_t>(0);
+  LCT::internal::set_domain_projection(b, domain, patch_of, curve_of, fallbacks);
   LCT::internal::Tet_mesh_3 m = LCT::internal::make_tet_mesh(pts, tets, subdomain, b, bmap);
   std::vector<int> original(m.point.size(), -1); // mesh vertex -> boundary vertex (corners)
   for(std::size_t i = 0; i < bmap.size(); ++i) original[bmap[i]] = int(i);
   const Mesh_optimization_return_code rc = LCT::internal::optimize_tet_mesh(m, b, metric, o, to, target, stats);
+  if(stats) stats->tetrahedra.projection_fallbacks = *fallbacks;
 
   // write back
   std::vector<Eigen::Vector3d> P;
@@ -601,8 +619,10 @@ lct_optimize_mesh_3(C3T3& c3t3, const MeshDomain& /* domain */, const MetricFiel
   cells, or, when the cell base has a subdomain index (`Remeshing_cell_base_3`,
   `Mesh_cell_base_3`), the finite cells whose index is not the default `Subdomain_index()` (0,
   outside), as in Tetrahedral_remeshing. The boundary is the boundary of that domain (for a
-  Delaunay triangulation, its convex hull): boundary vertices slide on it, vertices of its sharp
-  edges (`feature_angle`) slide along them, corners stay. Same named parameters as
+  Delaunay triangulation, its convex hull): with no domain to ask, boundary vertices slide on
+  a copy of the boundary facets (piecewise linear, AABB trees per patch), vertices of its sharp
+  edges (`feature_angle`) slide along them, corners stay. To keep the vertices on a curved
+  surface, optimise the complex with `lct_optimize_mesh_3(c3t3, domain, metric)` instead. Same named parameters as
   `LCT::optimize_tetrahedral_mesh()`.
 
   Afterwards the triangulation holds the optimised domain cells only (outside cells are dropped;

@@ -406,11 +406,235 @@ TEST(LctOptimizeMesh3_, ComplexWithTwoSubdomainsKeepsItsInterface)
     between += differ && c3t3.is_in_complex(c) && c3t3.is_in_complex(n);
   }
   EXPECT_EQ(between, inter1.size());
-  // the vertices of interface (boundary) facets on the input interface (boundary)
+  // the vertices of interface (boundary) facets on the domain's interface x = 0.1 (the unit
+  // sphere): surface vertices on the true surfaces (issue 12: projected onto the domain), to the
+  // domain's relative_error_bound (1e-6 of the bounding box, diagonal 4 sqrt 3) for the vertices
+  // make_mesh_3 placed; vertices of the curve where they meet on the complex's polyline of it
+  // (a Labeled_mesh_domain_3 has no curves to project onto)
   const CGAL::LCT::internal::Reference_surface inter_ref(fp0, inter0), outer_ref(fp0, outer0);
-  double d_inter = 0., d_outer = 0.;
-  for(const auto& t : inter1) for(int v : t) d_inter = std::max(d_inter, (inter_ref.project(fp1[v]) - fp1[v]).norm());
-  for(const auto& t : outer1) for(int v : t) d_outer = std::max(d_outer, (outer_ref.project(fp1[v]) - fp1[v]).norm());
-  EXPECT_LE(d_inter, 2e-9 * std::sqrt(3.)) << "an interface vertex left the input interface";
-  EXPECT_LE(d_outer, 2e-9 * std::sqrt(3.)) << "a boundary vertex left the input boundary";
+  double d_inter = 0., d_outer = 0., d_curve = 0.;
+  std::size_t n_inter = 0, n_outer = 0;
+  for(auto v = c3t3.triangulation().finite_vertices_begin(); v != c3t3.triangulation().finite_vertices_end(); ++v) {
+    const auto& q = c3t3.triangulation().point(v);
+    const Eigen::Vector3d x(q.x(), q.y(), q.z());
+    if(c3t3.in_dimension(v) == 2) {
+      const double di = std::abs(x[0] - 0.1), dout = std::abs(x.norm() - 1.);
+      if(di < dout) { d_inter = std::max(d_inter, di); ++n_inter; }
+      else { d_outer = std::max(d_outer, dout); ++n_outer; }
+    } else if(c3t3.in_dimension(v) < 2) {
+      d_curve = std::max(d_curve, std::min((inter_ref.project(x) - x).norm(), (outer_ref.project(x) - x).norm()));
+    }
+  }
+  EXPECT_GT(n_inter, 20u);
+  EXPECT_GT(n_outer, 100u);
+  EXPECT_LE(d_inter, 1e-6 * 4. * std::sqrt(3.)) << "an interface vertex left the interface";
+  EXPECT_LE(d_outer, 1e-6 * 4. * std::sqrt(3.)) << "a boundary vertex left the sphere";
+  EXPECT_LE(d_curve, 2e-9 * std::sqrt(3.)) << "a vertex of the interface's rim left the input polyline";
+}
+
+// Issue 12, item 1: boundary vertices on the domain's own surface (not on the complex's facets)
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_segment_primitive.h>
+#include <functional>
+
+namespace {
+typedef CGAL::Labeled_mesh_domain_3<K> Implicit_domain;
+typedef CGAL::Mesh_triangulation_3<Implicit_domain, CGAL::Default, CGAL::Sequential_tag>::type Implicit_tr;
+typedef CGAL::Mesh_complex_3_in_triangulation_3<Implicit_tr> Implicit_c3t3;
+
+struct Domain_case_result
+{
+  double dist0 = 0., dist1 = 0.;     // largest distance of a boundary vertex to the true surface / diagonal
+  double verr0 = 0., verr1 = 0.;     // relative volume error of make_mesh_3, of lct_optimize_mesh_3
+  CGAL::LCT::Quality_report_3 q0, q1;
+  std::size_t fallbacks = 0;
+};
+
+template <typename C3t3_>
+void boundary_distance_and_volume(const C3t3_& c, const std::function<double(const Eigen::Vector3d&)>& dist, double volume,
+                                  double diag, double& dmax, double& verr)
+{
+  dmax = 0.;
+  for(auto v = c.triangulation().finite_vertices_begin(); v != c.triangulation().finite_vertices_end(); ++v)
+    if(c.in_dimension(v) >= 0 && c.in_dimension(v) < 3) {
+      const auto& p = c.triangulation().point(v);
+      dmax = std::max(dmax, dist(Eigen::Vector3d(p.x(), p.y(), p.z())) / diag);
+    }
+  const CGAL::LCT::Tetrahedral_mesh_3 m = CGAL::LCT::tetrahedral_mesh_of(c);
+  double vol = 0.;
+  for(const auto& t : m.tetrahedra)
+    vol += CGAL::LCT::internal::signed_volume<3>({{m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]}});
+  verr = std::abs(vol - volume) / volume;
+}
+
+// make_mesh_3 of the implicit domain {f < 0} (bounding sphere radius R, relative_error_bound
+// 1e-6), then lct_optimize_mesh_3 with the constant metric diag(md), refinement on and the
+// boundary tolerance of make_mesh_3 (geometric_tolerance = facet_distance / diagonal).
+// `sphere_boundary`: the boundary is a sphere (genus 0), so that the triangulation closed by the
+// infinite vertex satisfies the Euler relation that Triangulation_data_structure_3::is_valid
+// checks (for a torus it cannot: the complex holds the domain's cells only)
+Domain_case_result implicit_case(const std::function<double(const K::Point_3&)>& f,
+                                 const std::function<double(const Eigen::Vector3d&)>& dist, double volume, double R,
+                                 double diag, double size, double facet_distance, const Eigen::Vector3d& md,
+                                 bool sphere_boundary = true)
+{
+  const Implicit_domain domain = Implicit_domain::create_implicit_mesh_domain(
+    f, K::Sphere_3(CGAL::ORIGIN, R * R), CGAL::parameters::relative_error_bound = 1e-6);
+  const CGAL::Mesh_criteria_3<Implicit_tr> criteria(CGAL::parameters::facet_angle = 25, CGAL::parameters::facet_size = size,
+                                                    CGAL::parameters::facet_distance = facet_distance,
+                                                    CGAL::parameters::cell_radius_edge_ratio = 3, CGAL::parameters::cell_size = size);
+  Implicit_c3t3 c = CGAL::make_mesh_3<Implicit_c3t3>(domain, criteria, CGAL::parameters::no_perturb(), CGAL::parameters::no_exude());
+  const CGAL::LCT::Uniform_metric_field<3> metric(md.asDiagonal().toDenseMatrix());
+  Domain_case_result r;
+  boundary_distance_and_volume(c, dist, volume, diag, r.dist0, r.verr0);
+  {
+    const auto m = CGAL::LCT::tetrahedral_mesh_of(c);
+    r.q0 = CGAL::LCT::compute_quality_report_3(m.points, m.tetrahedra, metric);
+  }
+  CGAL::LCT::Volume_statistics st;
+  const auto rc = CGAL::lct_optimize_mesh_3(
+    c, domain, metric,
+    CGAL::LCT::parameters::maximum_running_time(30.).geometric_tolerance(facet_distance / diag), &st);
+  EXPECT_NE(rc, CGAL::MESH_OPTIMIZATION_UNKNOWN_ERROR);
+  if(sphere_boundary) {
+    EXPECT_TRUE(c.triangulation().tds().is_valid());
+    EXPECT_TRUE(c.is_valid());
+  }
+  boundary_distance_and_volume(c, dist, volume, diag, r.dist1, r.verr1);
+  const auto m = CGAL::LCT::tetrahedral_mesh_of(c);
+  r.q1 = CGAL::LCT::compute_quality_report_3(m.points, m.tetrahedra, metric);
+  r.fallbacks = st.tetrahedra.projection_fallbacks;
+  std::printf("make_mesh_3: %zu v, off-surface %.2e diag, volume error %.4f%%, dihedral min/avg %.2f/%.2f; "
+              "lct_optimize_mesh_3: %zu v, off-surface %.2e diag, volume error %.4f%%, dihedral min/avg %.2f/%.2f, "
+              "%zu inverted, %zu projection fallbacks\n",
+              r.q0.vertices, r.dist0, 100 * r.verr0, r.q0.theta.min, r.q0.theta.avg, r.q1.vertices, r.dist1, 100 * r.verr1,
+              r.q1.theta.min, r.q1.theta.avg, r.q1.inverted, r.fallbacks);
+  return r;
+}
+} // namespace
+
+TEST(LctOptimizeMesh3_, ImplicitEllipsoidBoundaryOnTheTrueSurface)
+{
+  const double a = 1., b = 0.6, c = 0.4;
+  auto f = [=](const K::Point_3& p) { return p.x() * p.x() / (a * a) + p.y() * p.y() / (b * b) + p.z() * p.z() / (c * c) - 1.; };
+  // distance to the ellipsoid to second order: |f| / |grad f| (exact enough below 1e-4)
+  auto dist = [=](const Eigen::Vector3d& p) {
+    const double v = p[0] * p[0] / (a * a) + p[1] * p[1] / (b * b) + p[2] * p[2] / (c * c) - 1.;
+    return std::abs(v) / Eigen::Vector3d(2 * p[0] / (a * a), 2 * p[1] / (b * b), 2 * p[2] / (c * c)).norm();
+  };
+  const Domain_case_result r = implicit_case(f, dist, 4. * M_PI / 3. * a * b * c, 1.5, 2. * std::sqrt(a * a + b * b + c * c),
+                                             0.1, 0.003, Eigen::Vector3d(400., 100., 400.));
+  // measured (g++ -O2): make_mesh_3 1550 vertices, off-surface 5.1e-7 diag, volume error 0.71%;
+  // before issue 12 (boundary on the complex's facets) lct_optimize_mesh_3 gave off-surface
+  // 1.41e-3 diag, volume error 1.29%, metric dihedral min/avg 20.11/51.68; now 2.8e-7 diag,
+  // 0.60%, 20.12/51.60. The smallest angle sits at the sliver pass's 20-degree floor and moves
+  // by about 0.1 degree from run to run of different boundaries: bound = before - 0.25
+  EXPECT_LE(r.dist1, 1e-5);
+  EXPECT_LE(r.verr1, r.verr0);
+  EXPECT_GE(r.q1.theta.min, 20.11 - 0.25);
+  EXPECT_EQ(r.q1.inverted, 0u);
+}
+
+TEST(LctOptimizeMesh3_, ImplicitTorusBoundaryOnTheTrueSurface)
+{
+  const double R = 1., rr = 0.4;
+  auto f = [=](const K::Point_3& p) {
+    const double q = std::sqrt(p.x() * p.x() + p.y() * p.y()) - R;
+    return q * q + p.z() * p.z() - rr * rr;
+  };
+  auto dist = [=](const Eigen::Vector3d& p) { return std::abs(std::hypot(std::hypot(p[0], p[1]) - R, p[2]) - rr); };
+  const Domain_case_result r = implicit_case(f, dist, 2. * M_PI * M_PI * R * rr * rr, 2.,
+                                             std::sqrt(8. * (R + rr) * (R + rr) + 4. * rr * rr), 0.15, 0.006,
+                                             Eigen::Vector3d(100., 400., 100.), false);
+  // measured (g++ -O2): make_mesh_3 1786 vertices, off-surface 4.2e-7 diag, volume error 1.01%;
+  // before issue 12 lct_optimize_mesh_3 gave off-surface 2.65e-3 diag, volume error 1.97%,
+  // metric dihedral min/avg 20.17/51.06; now 2.7e-7 diag, 0.81%, 20.11/50.95 (bound as above)
+  EXPECT_LE(r.dist1, 1e-5);
+  EXPECT_LE(r.verr1, r.verr0);
+  EXPECT_GE(r.q1.theta.min, 20.17 - 0.25);
+  EXPECT_EQ(r.q1.inverted, 0u);
+}
+
+namespace {
+// a closed cylinder (radius 0.5, height 1, n sides): its two rims are sharp edges
+Polyhedron cylinder(int n)
+{
+  Polyhedron poly;
+  std::vector<Polyhedron::Vertex_index> lo, hi;
+  for(int i = 0; i < n; ++i) {
+    const double t = 2. * M_PI * i / n;
+    lo.push_back(poly.add_vertex(K::Point_3(0.5 * std::cos(t), 0.5 * std::sin(t), 0.)));
+    hi.push_back(poly.add_vertex(K::Point_3(0.5 * std::cos(t), 0.5 * std::sin(t), 1.)));
+  }
+  const auto c0 = poly.add_vertex(K::Point_3(0, 0, 0)), c1 = poly.add_vertex(K::Point_3(0, 0, 1));
+  for(int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    poly.add_face(lo[i], lo[j], hi[j]);
+    poly.add_face(lo[i], hi[j], hi[i]);
+    poly.add_face(c0, lo[j], lo[i]);
+    poly.add_face(c1, hi[i], hi[j]);
+  }
+  return poly;
+}
+} // namespace
+
+TEST(LctOptimizeMesh3_, PolyhedralCylinderWithFeaturesBoundaryOnTheInput)
+{
+  const int n = 24;
+  const Polyhedron poly = cylinder(n);
+  Domain domain(poly);
+  domain.detect_features();
+  const Criteria criteria(CGAL::parameters::edge_size = 0.1, CGAL::parameters::facet_size = 0.1,
+                          CGAL::parameters::facet_distance = 0.005, CGAL::parameters::cell_size = 0.1,
+                          CGAL::parameters::cell_radius_edge_ratio = 3);
+  C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, CGAL::parameters::no_perturb(), CGAL::parameters::no_exude());
+  const CGAL::LCT::Uniform_metric_field<3> metric(Eigen::Vector3d(400., 100., 100.).asDiagonal().toDenseMatrix());
+  const auto m0 = CGAL::LCT::tetrahedral_mesh_of(c3t3);
+  const auto q0 = CGAL::LCT::compute_quality_report_3(m0.points, m0.tetrahedra, metric);
+  CGAL::LCT::Volume_statistics st;
+  CGAL::lct_optimize_mesh_3(c3t3, domain, metric, CGAL::LCT::parameters::maximum_running_time(30.), &st);
+  EXPECT_TRUE(c3t3.triangulation().tds().is_valid());
+  EXPECT_TRUE(c3t3.is_valid());
+  const auto m1 = CGAL::LCT::tetrahedral_mesh_of(c3t3);
+  const auto q1 = CGAL::LCT::compute_quality_report_3(m1.points, m1.tetrahedra, metric);
+  // distances to the input polyhedron and to its rims (the input's sharp polylines)
+  typedef CGAL::AABB_face_graph_triangle_primitive<Polyhedron> Primitive;
+  CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>> tree(faces(poly).first, faces(poly).second, poly);
+  tree.accelerate_distance_queries();
+  std::vector<K::Segment_3> rims;
+  for(int i = 0; i < n; ++i)
+    for(double z : {0., 1.}) {
+      const double t0 = 2. * M_PI * i / n, t1 = 2. * M_PI * (i + 1) / n;
+      rims.emplace_back(K::Point_3(0.5 * std::cos(t0), 0.5 * std::sin(t0), z), K::Point_3(0.5 * std::cos(t1), 0.5 * std::sin(t1), z));
+    }
+  const double diag = std::sqrt(3.);
+  double dsurf = 0., dcurve = 0.;
+  std::size_t on_curves = 0;
+  for(auto v = c3t3.triangulation().finite_vertices_begin(); v != c3t3.triangulation().finite_vertices_end(); ++v) {
+    const int dim = c3t3.in_dimension(v);
+    if(dim < 0 || dim > 2) continue;
+    const K::Point_3& p = c3t3.triangulation().point(v).point();
+    dsurf = std::max(dsurf, std::sqrt(tree.squared_distance(p)) / diag);
+    if(dim <= 1) {
+      double d = 1e30;
+      for(const auto& s : rims) d = std::min(d, std::sqrt(CGAL::squared_distance(p, s)));
+      dcurve = std::max(dcurve, d / diag);
+      ++on_curves;
+    }
+  }
+  std::printf("make_mesh_3: %zu v, dihedral min/avg %.2f/%.2f; lct_optimize_mesh_3: %zu v, dihedral min/avg %.2f/%.2f, "
+              "%zu inverted; boundary off the input %.2e diag, %zu curve vertices off the rims %.2e diag\n",
+              q0.vertices, q0.theta.min, q0.theta.avg, q1.vertices, q1.theta.min, q1.theta.avg, q1.inverted, dsurf, on_curves, dcurve);
+  // measured (g++ -O2): before issue 12 (boundary on the complex's facets and feature polylines)
+  // boundary vertices 3.73e-3 diag off the input, curve vertices 3.15e-3 diag off the
+  // rims, metric dihedral min/avg 24.99/51.94; now 1e-15 and 1e-17 diag, 25.27/52.18. (The smallest
+  // angle is noisy: with edge_size 0.08 it is 24.93 before, 21.31 now; with the metric
+  // diag(100, 100, 400), 20.23 / 20.46 at edge_size 0.1 and 21.24 / 20.07 at 0.08.)
+  EXPECT_GT(on_curves, 2u * 20u);
+  EXPECT_LE(dsurf, 1e-9);
+  EXPECT_LE(dcurve, 1e-9);
+  EXPECT_GE(q1.theta.min, 24.99);
+  EXPECT_EQ(q1.inverted, 0u);
 }

@@ -54,6 +54,7 @@ struct Tet_statistics
   std::size_t flip_passes = 0, flip_candidates = 0;
   double post_seconds = 0.; // sliver, worst-element and radius-edge passes
   std::size_t sliver_flips = 0, sliver_collapses = 0, sliver_perturbations = 0, sliver_removals = 0;
+  std::size_t projection_fallbacks = 0; // projections onto a domain's surface that used the facets
 };
 
 /// smallest dihedral angle (degrees) and radius-edge ratio of a tetrahedron in the metric H
@@ -160,12 +161,12 @@ public:
       const Reference_surface& S = *m_b.patches[m.ref[v]];
       const Eigen::Matrix<double, 3, 2> B = tangent_basis(S.normal(m.point[v]));
       u = internal::relax_vertex<3, 2>(m.point[v], m.tensor[v], m_star, B, m_field,
-                                       [&S](const Point& p) { return S.project(p); }, eval, guard);
+                                       [this, &m, v](const Point& p) { return m_b.project_surface(m.ref[v], p); }, eval, guard);
     } else {
       const Polyline_curve_3& C = m_b.curves[m.ref[v]];
       const Eigen::Matrix<double, 3, 1> B = C.tangent(m.point[v]);
       u = internal::relax_vertex<3, 1>(m.point[v], m.tensor[v], m_star, B, m_field,
-                                       [&C](const Point& p) { return C.project(p); }, eval, guard);
+                                       [this, &m, v](const Point& p) { return m_b.project_curve(m.ref[v], p); }, eval, guard);
     }
     if(!u.moved) return 0.;
     // a volume move may not leave a tetrahedron below the volume floor
@@ -485,9 +486,9 @@ public:
     const Tet_mesh_3& m = m_mesh;
     p = 0.5 * (m.point[a] + m.point[b]);
     r = m.edge_curve(a, b);
-    if(r >= 0) { k = TET_CURVE; p = m_b.curves[r].project(p); return; }
+    if(r >= 0) { k = TET_CURVE; p = m_b.project_curve(r, p); return; }
     r = m.edge_patch(a, b);
-    if(r >= 0) { k = TET_SURFACE; p = m_b.patches[r]->project(p); return; }
+    if(r >= 0) { k = TET_SURFACE; p = m_b.project_surface(r, p); return; }
     k = TET_INTERIOR;
   }
 

@@ -9,11 +9,14 @@
 // triangle surface split into patches by its feature curves, one CGAL AABB tree per patch
 // (Reference_surface) for the projection of surface vertices, and the feature curves as input
 // polylines (the same Polyline_curve_3 and feature detection as the surface remesher).
+// When the true surface is known (a Mesh_3 domain, internal/Mesh_domain_projection_3.h), the
+// projectors `surface_projector` / `curve_projector` replace the projection onto these copies.
 
 #include <CGAL/LCT/internal/Surface_domain.h>
 #include <CGAL/LCT/internal/Surface_geometry.h>
 #include <CGAL/LCT/internal/Tet_mesh_3.h>
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <numeric>
@@ -35,14 +38,18 @@ struct Volume_boundary_3
   std::vector<int> ref;   // patch or curve
   std::map<Edge_key, int> edge_curve;
   Vec<3> lo, hi;
+  /// when set: the projection onto the true surface of patch r / curve r (overrides the copies)
+  std::function<Vec<3>(int, const Vec<3>&)> surface_projector, curve_projector;
 
   double diagonal() const { return (hi - lo).norm(); }
   double bbox_volume() const { return (hi - lo).prod(); }
 
+  Vec<3> project_surface(int r, const Vec<3>& p) const { return surface_projector ? surface_projector(r, p) : patches[r]->project(p); }
+  Vec<3> project_curve(int r, const Vec<3>& p) const { return curve_projector ? curve_projector(r, p) : curves[r].project(p); }
   Vec<3> project(int k, int r, const Vec<3>& p) const
   {
-    if(k == TET_SURFACE) return patches[r]->project(p);
-    if(k == TET_CURVE) return curves[r].project(p);
+    if(k == TET_SURFACE) return project_surface(r, p);
+    if(k == TET_CURVE) return project_curve(r, p);
     return p;
   }
   double distance(int k, int r, const Vec<3>& p) const { return (project(k, r, p) - p).norm(); }
