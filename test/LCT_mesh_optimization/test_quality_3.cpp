@@ -124,3 +124,22 @@ TEST(Quality3_, PaperMetricsAreSpdAndMatchTheirDefinitions)
   EXPECT_NEAR(x.normalized().dot(named_metric_3("fig1r")(x) * x.normalized()), 1600., 1e-6);
   EXPECT_THROW(named_metric_3("nope"), CGAL::LCT::Invalid_input_error);
 }
+
+// The fast smallest dihedral angle (one acos, no circumcentre) is the smallest of the six angles
+// to the bit, on random, flat, needle and degenerate tetrahedra.
+TEST(Quality3_, MinDihedralEqualsTheSmallestOfTheSixAngles)
+{
+  std::mt19937 rng(61);
+  std::uniform_real_distribution<double> U(-1., 1.);
+  for(int i = 0; i < 20000; ++i) {
+    CGAL::LCT::internal::Simplex_points<3> p;
+    for(auto& q : p) q = P3(U(rng), U(rng), U(rng));
+    if(i % 4 == 1) p[3] = 0.5 * (p[0] + p[1]) + 1e-9 * P3(U(rng), U(rng), U(rng));   // a sliver
+    if(i % 4 == 2) p[3] = p[2] + 1e-7 * P3(U(rng), U(rng), U(rng));                  // a needle
+    if(i == 3) p[3] = p[0];                                                          // degenerate
+    std::array<double, 6> d;
+    double rho;
+    CGAL::LCT::internal::tetrahedron_angles(p, d, rho);
+    ASSERT_EQ(CGAL::LCT::internal::tetrahedron_min_dihedral(p), *std::min_element(d.begin(), d.end())) << i;
+  }
+}

@@ -61,11 +61,10 @@ struct Quality_report_3
 
 namespace internal {
 
-/// the six dihedral angles (degrees) and the radius-edge ratio of a tetrahedron (Euclidean)
-inline void tetrahedron_angles(const Simplex_points<3>& p, std::array<double, 6>& dihedral, double& rho)
+/// the outward unit normals `n[k]` of the faces opposite each vertex k of a tetrahedron; returns
+/// six times its signed volume
+inline double tetrahedron_face_normals(const Simplex_points<3>& p, Vec<3> n[4])
 {
-  // outward normals of the faces opposite each vertex
-  Vec<3> n[4];
   const double vol6 = (p[1] - p[0]).dot((p[2] - p[0]).cross(p[3] - p[0]));
   for(int k = 0; k < 4; ++k) {
     const Vec<3>& a = p[(k + 1) % 4];
@@ -77,6 +76,27 @@ inline void tetrahedron_angles(const Simplex_points<3>& p, std::array<double, 6>
     const double l = nk.norm();
     n[k] = l > 0 ? Vec<3>(nk / l) : Vec<3>::Zero();
   }
+  return vol6;
+}
+
+/// the smallest dihedral angle (degrees) of a tetrahedron (Euclidean): the same value as the
+/// smallest of tetrahedron_angles(), with one acos (the angle decreases with the cosine of the
+/// normals) and no circumcentre
+inline double tetrahedron_min_dihedral(const Simplex_points<3>& p)
+{
+  Vec<3> n[4];
+  if(tetrahedron_face_normals(p, n) == 0.) return 0.;
+  double cmin = 1.;
+  for(int k = 0; k < 4; ++k)
+    for(int l = k + 1; l < 4; ++l) cmin = std::min(cmin, std::max(-1., std::min(1., n[k].dot(n[l]))));
+  return 180. - std::acos(cmin) * 180. / M_PI;
+}
+
+/// the six dihedral angles (degrees) and the radius-edge ratio of a tetrahedron (Euclidean)
+inline void tetrahedron_angles(const Simplex_points<3>& p, std::array<double, 6>& dihedral, double& rho)
+{
+  Vec<3> n[4];
+  const double vol6 = tetrahedron_face_normals(p, n);
   // edge (i, j) lies on the faces opposite the two other vertices k, l
   const int E[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
   double lmin = std::numeric_limits<double>::max();

@@ -163,6 +163,8 @@ public:
   bool is_boundary_vertex(int v) const { return kind[v] != TET_INTERIOR; }
   int face_patch(int a, int b, int c) const
   {
+    // the vertices of a constrained face are constrained: most faces are answered without a lookup
+    if(kind[a] == TET_INTERIOR || kind[b] == TET_INTERIOR || kind[c] == TET_INTERIOR) return -1;
     const auto it = boundary_face.find(Tet_face_key(a, b, c));
     return it == boundary_face.end() ? -1 : it->second;
   }

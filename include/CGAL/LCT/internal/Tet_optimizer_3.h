@@ -63,10 +63,9 @@ inline double metric_min_dihedral(const Simplex_points<3>& P0, const Mat<3>& H, 
   const Mat<3> Lt = Eigen::LLT<Mat<3>>(H).matrixU();
   Simplex_points<3> P;
   for(int i = 0; i < 4; ++i) P[i] = Lt * P0[i];
+  if(!rho) return tetrahedron_min_dihedral(P); // the same value, without five acos and the circumcentre
   std::array<double, 6> d;
-  double r;
-  tetrahedron_angles(P, d, r);
-  if(rho) *rho = r;
+  tetrahedron_angles(P, d, *rho);
   return *std::min_element(d.begin(), d.end());
 }
 
