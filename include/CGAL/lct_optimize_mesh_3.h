@@ -372,6 +372,13 @@ Tetrahedral_mesh_3 tetrahedral_mesh_of(const Triangulation_3<GT, TDS, SLDS>& tr)
   optimisers (`odt_optimize_mesh_3()`, `lloyd_optimize_mesh_3()`, `perturb_mesh_3()`,
   `exude_mesh_3()`): run them before `lct_optimize_mesh_3()`, never after.
 
+  Known limitation: the validity checks of the data structure and of the complex include an
+  Euler-characteristic test that assumes the finite cells and the infinite cells closing their
+  boundary make a 3-sphere. That holds when the domain is a topological ball, not when it has
+  handles or several boundary components (a torus, a ball with a cavity): there
+  `tds().is_valid()` and `c3t3.is_valid()` fail on that test (the cells outside the domain are
+  dropped; keeping them is future work).
+
   Complexes of several subdomains are supported: the facets in the complex between two cells in
   the complex (the internal interfaces) are constrained like the outer boundary (their vertices
   slide on them, no flip crosses them, each cell keeps its subdomain), and the edges where three
@@ -629,7 +636,8 @@ lct_optimize_mesh_3(C3T3& c3t3, const MeshDomain& domain, const MetricField& met
   the infinite cells close the boundary), it is no longer Delaunay nor regular (do not insert
   points with Delaunay predicates), and when the bases have them, cells keep their subdomain
   index and vertices get their dimension (3 interior, 2 surface, 1 feature curve, 0 corner).
-  `tr.tds().is_valid()` and `Triangulation_3::is_valid()` (positive orientation) hold (tested);
+  `tr.tds().is_valid()` and `Triangulation_3::is_valid()` (positive orientation) hold (tested)
+  when the domain is a topological ball (see the known limitation of the overload on a complex);
   a `Delaunay_triangulation_3`'s own `is_valid()`, `insert()`, `remove()` and `move()` rely on the
   Delaunay property and must not be called afterwards.
 
