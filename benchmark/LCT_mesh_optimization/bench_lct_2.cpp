@@ -11,6 +11,7 @@
 #include "bench_format.h"
 #include <CGAL/lct_optimize_mesh_2.h>
 #include <CGAL/LCT/Paper_metric_fields_2.h>
+#include <CGAL/LCT/internal/return_code_name.h>
 #include <CGAL/LCT/Quality_report_2.h>
 #include <CGAL/LCT/Uniform_metric_field.h>
 #include <CGAL/LCT/IO/Medit.h>
@@ -131,19 +132,6 @@ static void run_optimizer_summing(lint::Triangle_mesh_2& mesh, const MF& metric,
   st.rc = lint::run_optimizer(mesh, metric, o, target, &st.s);
 }
 
-static const char* rc_name(CGAL::Mesh_optimization_return_code rc)
-{
-  switch(rc) {
-    case CGAL::BOUND_REACHED: return "BOUND_REACHED";
-    case CGAL::TIME_LIMIT_REACHED: return "TIME_LIMIT_REACHED";
-    case CGAL::CANT_IMPROVE_ANYMORE: return "CANT_IMPROVE_ANYMORE";
-    case CGAL::CONVERGENCE_REACHED: return "CONVERGENCE_REACHED";
-    case CGAL::MAX_ITERATION_NUMBER_REACHED: return "MAX_ITERATION_NUMBER_REACHED";
-    case CGAL::ALL_VERTICES_FROZEN: return "ALL_VERTICES_FROZEN";
-    default: return "UNKNOWN_ERROR";
-  }
-}
-
 static std::string stats_note(const Our_statistics& st, double seconds)
 {
   std::ostringstream os;
@@ -155,7 +143,7 @@ static std::string stats_note(const Our_statistics& st, double seconds)
      << (st.s.relaxation_seconds > 0 ? double(st.s.vertex_updates) / st.s.relaxation_seconds : 0.)
      << " vertex updates/s in relaxation";
   if(st.s.attempts > 1) os << ", vertex-count attempts " << st.s.attempts;
-  os << ", optimizer " << std::setprecision(3) << st.s.seconds << " s, return code " << rc_name(st.rc);
+  os << ", optimizer " << std::setprecision(3) << st.s.seconds << " s, return code " << CGAL::LCT::internal::return_code_name(st.rc);
   return os.str();
 }
 

@@ -12,6 +12,7 @@
 #include "bench_format.h"
 #include <CGAL/Polygon_mesh_processing/anisotropic_remeshing.h>
 #include <CGAL/LCT/Curvature_metric_field_3.h>
+#include <CGAL/LCT/internal/return_code_name.h>
 #include <CGAL/LCT/Quality_report_surface.h>
 #include <CGAL/LCT/IO/Surface_mesh_input.h>
 
@@ -93,19 +94,6 @@ struct Row
 };
 
 
-static const char* rc_name(CGAL::Mesh_optimization_return_code rc)
-{
-  switch(rc) {
-    case CGAL::BOUND_REACHED: return "BOUND_REACHED";
-    case CGAL::TIME_LIMIT_REACHED: return "TIME_LIMIT_REACHED";
-    case CGAL::CANT_IMPROVE_ANYMORE: return "CANT_IMPROVE_ANYMORE";
-    case CGAL::CONVERGENCE_REACHED: return "CONVERGENCE_REACHED";
-    case CGAL::MAX_ITERATION_NUMBER_REACHED: return "MAX_ITERATION_NUMBER_REACHED";
-    case CGAL::ALL_VERTICES_FROZEN: return "ALL_VERTICES_FROZEN";
-    default: return "UNKNOWN_ERROR";
-  }
-}
-
 /// the report of `mesh` under our curvature metric of the original input, D_H against the input
 static void evaluate(Row& r, Mesh& mesh, const CGAL::LCT::Curvature_metric_field_3& metric)
 {
@@ -157,7 +145,7 @@ static Row run_ours(const Mesh& input, std::size_t N, double tolerance, std::uni
     std::ostringstream os;
     os << "metric (curvature tensors, smoothing 2) " << std::setprecision(3) << t_metric << " s of the " << r.seconds
        << " s; outer iterations " << *vis.iterations << "; feature edges " << n_in << " -> " << n_out
-       << "; return code " << rc_name(rc);
+       << "; return code " << CGAL::LCT::internal::return_code_name(rc);
     r.notes.push_back(os.str());
   } catch(const std::exception& e) {
     r.why = std::string("failed: ") + e.what();

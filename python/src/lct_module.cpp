@@ -21,6 +21,7 @@
 
 #include <CGAL/lct_optimize_mesh_2.h>
 #include <CGAL/LCT/mesh_volume_3.h>
+#include <CGAL/LCT/internal/return_code_name.h>
 #include <CGAL/Polygon_mesh_processing/anisotropic_remeshing.h>
 #include <CGAL/LCT/Curvature_metric_field_3.h>
 #include <CGAL/LCT/Exceptions.h>
@@ -309,23 +310,10 @@ py::dict statistics_dict(const CGAL::LCT::Volume_statistics& s)
   return d;
 }
 
-const char* return_code_name(CGAL::Mesh_optimization_return_code rc)
-{
-  switch(rc) {
-  case CGAL::BOUND_REACHED: return "BOUND_REACHED";
-  case CGAL::TIME_LIMIT_REACHED: return "TIME_LIMIT_REACHED";
-  case CGAL::CANT_IMPROVE_ANYMORE: return "CANT_IMPROVE_ANYMORE";
-  case CGAL::CONVERGENCE_REACHED: return "CONVERGENCE_REACHED";
-  case CGAL::MAX_ITERATION_NUMBER_REACHED: return "MAX_ITERATION_NUMBER_REACHED";
-  case CGAL::ALL_VERTICES_FROZEN: return "ALL_VERTICES_FROZEN";
-  default: return "MESH_OPTIMIZATION_UNKNOWN_ERROR";
-  }
-}
-
 void put_return_code(py::dict& d, CGAL::Mesh_optimization_return_code rc)
 {
   d["return_code"] = int(rc);
-  d["return_code_name"] = return_code_name(rc);
+  d["return_code_name"] = CGAL::LCT::internal::return_code_name(rc);
 }
 
 // ---- metrics ----
@@ -431,14 +419,13 @@ std::size_t opt_count(const py::dict& o, const char* key)
   return std::size_t(v);
 }
 
-/// the named parameters of the 2D and surface entry points (options_from_np), all given
-struct Options_2
+/// the named parameters shared by the 2D, surface and volume entry points, all given
+struct Common_options
 {
-  double time_limit, convergence, freeze_bound, target_edge_length, edge_length_ratio, quality_guard, flip_area_floor,
-    valence_flip_tolerance, min_quality_target;
+  double time_limit, convergence, freeze_bound, target_edge_length, edge_length_ratio, quality_guard, flip_area_floor;
   std::size_t number_of_iterations, number_of_vertices;
   bool do_freeze, relaxation_only;
-  explicit Options_2(const py::dict& o)
+  explicit Common_options(const py::dict& o)
   {
     time_limit = opt<double>(o, "time_limit");
     number_of_iterations = opt_count(o, "number_of_iterations");
@@ -450,9 +437,18 @@ struct Options_2
     relaxation_only = opt<bool>(o, "relaxation_only");
     quality_guard = opt<double>(o, "quality_guard");
     flip_area_floor = opt<double>(o, "flip_area_floor");
+    number_of_vertices = opt_count(o, "number_of_vertices");
+  }
+};
+
+/// the named parameters of the 2D and surface entry points (options_from_np)
+struct Options_2 : Common_options
+{
+  double valence_flip_tolerance, min_quality_target;
+  explicit Options_2(const py::dict& o) : Common_options(o)
+  {
     valence_flip_tolerance = opt<double>(o, "valence_flip_tolerance");
     min_quality_target = opt<double>(o, "min_quality_target");
-    number_of_vertices = opt_count(o, "number_of_vertices");
   }
   /// one parameter pack type for every call: one instantiation of the drivers
   auto np(const Py_visitor& vis) const
@@ -474,26 +470,12 @@ struct Options_2
   }
 };
 
-/// the named parameters of the volume entry points (volume_options_from_np), all given
-struct Options_3
+/// the named parameters of the volume entry points (volume_options_from_np)
+struct Options_3 : Common_options
 {
-  double time_limit, convergence, freeze_bound, target_edge_length, edge_length_ratio, quality_guard, flip_area_floor,
-    sliver_bound, feature_angle, geometric_tolerance;
-  std::size_t number_of_iterations, number_of_vertices;
-  bool do_freeze, relaxation_only;
-  explicit Options_3(const py::dict& o)
+  double sliver_bound, feature_angle, geometric_tolerance;
+  explicit Options_3(const py::dict& o) : Common_options(o)
   {
-    time_limit = opt<double>(o, "time_limit");
-    number_of_iterations = opt_count(o, "number_of_iterations");
-    convergence = opt<double>(o, "convergence");
-    freeze_bound = opt<double>(o, "freeze_bound");
-    do_freeze = opt<bool>(o, "do_freeze");
-    target_edge_length = opt<double>(o, "target_edge_length");
-    edge_length_ratio = opt<double>(o, "edge_length_ratio");
-    relaxation_only = opt<bool>(o, "relaxation_only");
-    quality_guard = opt<double>(o, "quality_guard");
-    flip_area_floor = opt<double>(o, "flip_area_floor");
-    number_of_vertices = opt_count(o, "number_of_vertices");
     sliver_bound = opt<double>(o, "sliver_bound");
     feature_angle = opt<double>(o, "feature_angle");
     geometric_tolerance = opt<double>(o, "geometric_tolerance");
