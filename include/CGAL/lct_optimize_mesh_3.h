@@ -11,6 +11,8 @@
 #include <CGAL/LCT/internal/Mesh_domain_projection_3.h>
 #include <CGAL/LCT/internal/Tet_domain_3.h>
 #include <CGAL/LCT/internal/Tet_optimizer_3.h>
+#include <CGAL/LCT/internal/Triangulation_3_conversion.h>
+#include <CGAL/LCT/Tetrahedral_mesh_3.h>
 #include <CGAL/Mesh_optimization_return_code.h>
 #include <CGAL/Mesh_3/tet_soup_to_c3t3.h>
 #include <CGAL/Triangulation_3.h>
@@ -26,26 +28,6 @@
 
 namespace CGAL {
 namespace LCT {
-
-/*!
-  \ingroup PkgLCTRef
-  A tetrahedral mesh as arrays (0-based): the input and output of the array-level volume entry
-  points. `boundary_faces` are oriented outwards, with their surface patch in `boundary_patches`
-  (output only; they include the faces between two subdomains, oriented outwards from the smaller
-  subdomain index);
-  `tensors` are the metric tensors at the vertices (output only).
-*/
-struct Tetrahedral_mesh_3
-{
-  std::vector<Eigen::Vector3d> points;
-  std::vector<std::array<int, 4>> tetrahedra;
-  std::vector<int> subdomains; ///< per tetrahedron; empty = all 1
-  std::vector<std::array<int, 3>> boundary_faces;
-  std::vector<int> boundary_patches;
-  std::vector<Eigen::Matrix3d> tensors;
-  /// per vertex (output only): 3 interior, 2 on a boundary patch, 1 on a feature curve, 0 corner
-  std::vector<int> dimensions;
-};
 
 /*!
   \ingroup PkgLCTRef
@@ -70,19 +52,19 @@ void volume_options_from_np(const NP& np, Optimizer_options& o, Tet_options& to,
   o = options_from_np(np);
   // calibrated: the paper's vertex density on Figs. 14 and 15 (L = 1 gives about 18% more
   // vertices, mean metric edge length 0.98-1.02); see the manual
-  o.target_edge_length = choose_parameter(get_parameter(np, lnp::target_edge_length), 1.07);
+  o.target_edge_length = choose_parameter(get_parameter(np, lnp::target_edge_length), defaults::volume_target_edge_length);
   if(!(o.target_edge_length > 0)) throw Invalid_input_error("target_edge_length must be positive");
-  o.edge_length_ratio = choose_parameter(get_parameter(np, lnp::edge_length_ratio), 1.5);
+  o.edge_length_ratio = choose_parameter(get_parameter(np, lnp::edge_length_ratio), defaults::volume_edge_length_ratio);
   if(!(o.edge_length_ratio > 1)) throw Invalid_input_error("edge_length_ratio must be > 1");
-  o.quality_guard = choose_parameter(get_parameter(np, lnp::quality_guard), 0.1);
+  o.quality_guard = choose_parameter(get_parameter(np, lnp::quality_guard), defaults::volume_quality_guard);
   if(!(o.quality_guard >= 0 && o.quality_guard <= 1)) throw Invalid_input_error("quality_guard must be in [0, 1]");
-  to.sliver_bound = choose_parameter(get_parameter(np, lnp::sliver_bound), 15.);
+  to.sliver_bound = choose_parameter(get_parameter(np, lnp::sliver_bound), defaults::sliver_bound);
   if(!(to.sliver_bound >= 0 && to.sliver_bound < 70.6)) throw Invalid_input_error("sliver_bound must be in [0, 70.5] degrees");
   to.sliver_pass = to.sliver_bound > 0;
-  to.boundary_tolerance = choose_parameter(get_parameter(np, lnp::geometric_tolerance), 3e-3);
+  to.boundary_tolerance = choose_parameter(get_parameter(np, lnp::geometric_tolerance), defaults::volume_geometric_tolerance);
   if(!(to.boundary_tolerance >= 0)) throw Invalid_input_error("geometric_tolerance must be >= 0");
   target_vertices = choose_parameter(get_parameter(np, lnp::number_of_vertices), std::size_t(0));
-  feature_angle = choose_parameter(get_parameter(np, lnp::feature_angle), 60.);
+  feature_angle = choose_parameter(get_parameter(np, lnp::feature_angle), defaults::feature_angle);
 }
 
 /// integral of sqrt(det M) over the mesh (four-point rule per tetrahedron)
@@ -141,120 +123,6 @@ inline void export_tet_mesh(const Tet_mesh_3& m, Tetrahedral_mesh_3& out)
   for(int v : old_index) out.dimensions.push_back(3 - int(m.kind[v]));
 }
 
-// what the cell and vertex bases of a triangulation offer
-template <typename T, typename = void> struct is_c3t3 : std::false_type {};
-template <typename T> struct is_c3t3<T, std::void_t<typename T::Cells_in_complex_iterator>> : std::true_type {};
-template <typename C, typename = void> struct has_subdomain_index : std::false_type {};
-template <typename C>
-struct has_subdomain_index<C, std::void_t<decltype(std::declval<C&>().set_subdomain_index(std::declval<const C&>().subdomain_index()))>>
-  : std::true_type {};
-template <typename V, typename = void> struct has_set_dimension : std::false_type {};
-template <typename V> struct has_set_dimension<V, std::void_t<decltype(std::declval<V&>().set_dimension(0))>> : std::true_type {};
-
-/// The subdomains of a triangulation's cells: with a subdomain index in the cell base, the cells
-/// of index `Subdomain_index()` are outside and the others get keys 1, 2, ... by index; without,
-/// every finite cell is inside with key 1
-template <typename Cell, bool = has_subdomain_index<Cell>::value>
-struct Cell_subdomains
-{
-  bool in_domain(const Cell&) const { return true; }
-  int key(const Cell&) { return 1; }
-  void set(Cell&, int) const {}
-};
-template <typename Cell>
-struct Cell_subdomains<Cell, true>
-{
-  typedef std::decay_t<decltype(std::declval<Cell&>().subdomain_index())> Subdomain_index;
-  std::vector<Subdomain_index> index; // by key - 1
-  bool in_domain(const Cell& c) const { return !(c.subdomain_index() == Subdomain_index()); }
-  int key(const Cell& c)
-  {
-    for(std::size_t k = 0; k < index.size(); ++k) if(index[k] == c.subdomain_index()) return int(k) + 1;
-    index.push_back(c.subdomain_index());
-    return int(index.size());
-  }
-  void set(Cell& c, int key) const { c.set_subdomain_index(key == 0 ? Subdomain_index() : index.at(std::size_t(key - 1))); }
-};
-
-/// the domain cells of a triangulation (see Cell_subdomains) as arrays, positively oriented
-template <typename Tr, typename Subdomains>
-void domain_cells_to_arrays(const Tr& tr, Subdomains& subdomains, Tetrahedral_mesh_3& mesh)
-{
-  std::map<typename Tr::Vertex_handle, int> id;
-  mesh = Tetrahedral_mesh_3();
-  for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c) {
-    if(!subdomains.in_domain(*c)) continue;
-    std::array<int, 4> t;
-    for(int k = 0; k < 4; ++k) {
-      const auto v = c->vertex(k);
-      auto it = id.find(v);
-      if(it == id.end()) {
-        const auto& p = tr.point(v);
-        mesh.points.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-        it = id.emplace(v, int(mesh.points.size()) - 1).first;
-      }
-      t[k] = it->second;
-    }
-    if(signed_volume<3>({{mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]]}}) < 0) std::swap(t[2], t[3]);
-    mesh.tetrahedra.push_back(t);
-    mesh.subdomains.push_back(subdomains.key(*c));
-  }
-}
-
-/// Replaces the cells of `tr` by the tetrahedra `tets` (positively oriented) on the vertices
-/// `pts`; the infinite cells close the boundary, as CGAL::build_triangulation() does, for any
-/// triangulation (no Mesh_3 cell base needed). `vh[i]` is the handle of `pts[i]`.
-template <typename Tr>
-void rebuild_triangulation_3(Tr& tr, const std::vector<Eigen::Vector3d>& pts, const std::vector<std::array<int, 4>>& tets,
-                             std::vector<typename Tr::Vertex_handle>& vh)
-{
-  typedef typename Tr::Vertex_handle Vertex_handle;
-  typedef typename Tr::Cell_handle Cell_handle;
-  typedef typename Tr::Geom_traits::Point_3 Bare_point;
-  tr.tds().clear();
-  const Vertex_handle inf = tr.tds().create_vertex();
-  tr.set_infinite_vertex(inf);
-  vh.clear();
-  for(const auto& x : pts) {
-    const Vertex_handle v = tr.tds().create_vertex();
-    v->set_point(typename Tr::Point(Bare_point(x[0], x[1], x[2])));
-    vh.push_back(v);
-  }
-  std::map<std::array<Vertex_handle, 3>, std::vector<std::pair<Cell_handle, int>>> facets;
-  auto add = [&](Cell_handle c, int i) {
-    std::array<Vertex_handle, 3> f = {{c->vertex((i + 1) % 4), c->vertex((i + 2) % 4), c->vertex((i + 3) % 4)}};
-    std::sort(f.begin(), f.end());
-    auto& l = facets[f];
-    if(l.size() >= 2) throw std::runtime_error("rebuild_triangulation_3: a facet of more than two cells");
-    l.emplace_back(c, i);
-  };
-  for(const auto& t : tets) {
-    const Cell_handle c = tr.tds().create_cell(vh[t[0]], vh[t[1]], vh[t[2]], vh[t[3]]);
-    for(int j = 0; j < 4; ++j) {
-      if(vh[t[j]]->cell() == Cell_handle()) vh[t[j]]->set_cell(c);
-      add(c, j);
-    }
-  }
-  std::vector<std::pair<Cell_handle, int>> open;
-  for(const auto& kv : facets)
-    if(kv.second.size() == 1) open.push_back(kv.second[0]);
-  for(const auto& ci : open) {
-    const Cell_handle c = ci.first;
-    const int i = ci.second;
-    // the orientation of CGAL::build_infinite_cells()
-    const Cell_handle o = (i == 0 || i == 2)
-                            ? tr.tds().create_cell(inf, c->vertex((i + 2) % 4), c->vertex((i + 1) % 4), c->vertex((i + 3) % 4))
-                            : tr.tds().create_cell(inf, c->vertex((i + 3) % 4), c->vertex((i + 1) % 4), c->vertex((i + 2) % 4));
-    if(inf->cell() == Cell_handle()) inf->set_cell(o);
-    for(int j = 0; j < 4; ++j) add(o, j);
-  }
-  tr.tds().set_dimension(3);
-  for(const auto& kv : facets) {
-    if(kv.second.size() != 2) throw std::runtime_error("rebuild_triangulation_3: the boundary is not closed");
-    tr.tds().set_adjacency(kv.second[0].first, kv.second[0].second, kv.second[1].first, kv.second[1].second);
-  }
-}
-
 } // namespace internal
 
 /*!
@@ -291,7 +159,7 @@ Mesh_optimization_return_code optimize_tetrahedral_mesh(Tetrahedral_mesh_3& mesh
   internal::Optimizer_options o;
   internal::Tet_options to;
   std::size_t target = 0;
-  double feature_angle = 60.;
+  double feature_angle = internal::defaults::feature_angle;
   internal::volume_options_from_np(np, o, to, target, feature_angle);
   internal::Volume_boundary_3 b;
   internal::Tet_mesh_3 m = internal::tet_mesh_from_tetrahedra(mesh.points, mesh.tetrahedra, mesh.subdomains, feature_angle, b);
@@ -393,228 +261,21 @@ lct_optimize_mesh_3(C3T3& c3t3, const MeshDomain& domain, const MetricField& met
                                                   const CGAL_NP_CLASS& np = parameters::default_values(),
                                                   LCT::Volume_statistics* stats = nullptr)
 {
-  typedef typename C3T3::Triangulation Tr;
-  typedef typename Tr::Vertex_handle Vertex_handle;
-  typedef typename C3T3::Surface_patch_index Surface_patch_index;
-  typedef typename C3T3::Subdomain_index Subdomain_index;
-  typedef typename C3T3::Curve_index Curve_index;
-  typedef typename C3T3::Corner_index Corner_index;
-  typedef typename C3T3::Index Index;
-  typedef typename Tr::Geom_traits::Point_3 Bare_point;
-  Tr& tr = c3t3.triangulation();
   if(c3t3.number_of_cells_in_complex() == 0) throw LCT::Invalid_input_error("lct_optimize_mesh_3: the complex has no cell");
-
   LCT::internal::Optimizer_options o;
   LCT::internal::Tet_options to;
   std::size_t target = 0;
-  double feature_angle = 60.;
+  double feature_angle = LCT::internal::defaults::feature_angle;
   LCT::internal::volume_options_from_np(np, o, to, target, feature_angle);
-
-  // arrays of the complex
-  std::map<Vertex_handle, int> id;
-  std::vector<Eigen::Vector3d> pts;
-  auto vid = [&](Vertex_handle v) {
-    const auto it = id.find(v);
-    if(it != id.end()) return it->second;
-    const auto& p = tr.point(v);
-    pts.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-    id[v] = int(pts.size()) - 1;
-    return int(pts.size()) - 1;
-  };
-  std::vector<std::array<int, 4>> tets;
-  std::vector<int> subdomain;
-  std::map<int, Subdomain_index> subdomain_of;
-  for(auto c = c3t3.cells_in_complex_begin(); c != c3t3.cells_in_complex_end(); ++c) {
-    std::array<int, 4> t;
-    for(int k = 0; k < 4; ++k) t[k] = vid(c->vertex(k));
-    if(LCT::internal::signed_volume<3>({{pts[t[0]], pts[t[1]], pts[t[2]], pts[t[3]]}}) < 0) std::swap(t[2], t[3]);
-    tets.push_back(t);
-    const Subdomain_index si = c3t3.subdomain_index(c);
-    int key = 0;
-    for(const auto& kv : subdomain_of) if(kv.second == si) { key = kv.first; break; }
-    if(key == 0) { key = int(subdomain_of.size()) + 1; subdomain_of[key] = si; }
-    subdomain.push_back(key);
-  }
-  // boundary facets and their patches
-  std::vector<int> compact(pts.size(), -1), bmap;
-  std::vector<Eigen::Vector3d> bp;
-  std::vector<std::array<int, 3>> bf;
-  std::vector<Surface_patch_index> bf_patch;
-  std::size_t outer_facets = 0;
-  for(auto f = c3t3.facets_in_complex_begin(); f != c3t3.facets_in_complex_end(); ++f) {
-    const auto c = f->first;
-    const int i = f->second;
-    const auto n = c->neighbor(i);
-    const bool in0 = c3t3.is_in_complex(c), in1 = c3t3.is_in_complex(n);
-    if(!in0 && !in1) continue; // a facet of the complex not bounding any cell of it
-    if(!in0 || !in1) ++outer_facets; // else an internal interface
-    std::array<int, 3> g;
-    for(int k = 0; k < 3; ++k) {
-      const int v = vid(c->vertex((i + 1 + k) % 4));
-      if(compact[v] < 0) { compact[v] = int(bp.size()); bp.push_back(pts[v]); bmap.push_back(v); }
-      g[k] = compact[v];
-    }
-    bf.push_back(g);
-    bf_patch.push_back(c3t3.surface_patch_index(*f));
-  }
-  // every face of one tetrahedron must be a facet of the complex (no hole in the boundary)
-  {
-    const auto faces = LCT::internal::boundary_faces_of(pts, tets);
-    if(faces.size() != outer_facets)
-      throw LCT::Invalid_input_error("lct_optimize_mesh_3: " + std::to_string(faces.size()) + " boundary faces of the cells in complex, but " +
-                                std::to_string(outer_facets) + " boundary facets in the complex");
-  }
-  // orient the boundary facets outwards (as the soup of the cells' boundary faces); a facet
-  // between two cells outwards from the cell of the smaller subdomain key
-  {
-    std::unordered_map<LCT::internal::Tet_face_key, int, LCT::internal::Tet_face_hash> of;
-    for(std::size_t t = 0; t < tets.size(); ++t)
-      for(int k = 0; k < 4; ++k) {
-        const auto r = of.emplace(LCT::internal::Tet_face_key(tets[t][(k + 1) % 4], tets[t][(k + 2) % 4], tets[t][(k + 3) % 4]), int(4 * t + k));
-        if(!r.second && subdomain[t] < subdomain[r.first->second / 4]) r.first->second = int(4 * t + k);
-      }
-    for(auto& g : bf) {
-      const int x = bmap[g[0]], y = bmap[g[1]], z = bmap[g[2]];
-      const int tk = of.at(LCT::internal::Tet_face_key(x, y, z));
-      const auto& T = tets[tk / 4];
-      if(LCT::internal::signed_volume<3>({{pts[x], pts[y], pts[z], pts[T[tk % 4]]}}) > 0) std::swap(g[1], g[2]);
-    }
-  }
-  // features: edges between patches, the complex's curves; corners: the complex's corners
-  std::set<LCT::internal::Edge_key> features;
-  {
-    std::map<LCT::internal::Edge_key, std::vector<int>> ef;
-    for(int f = 0; f < int(bf.size()); ++f)
-      for(int k = 0; k < 3; ++k) ef[LCT::internal::edge_key(bf[f][k], bf[f][(k + 1) % 3])].push_back(f);
-    for(const auto& kv : ef)
-      if(kv.second.size() == 2 && !(bf_patch[kv.second[0]] == bf_patch[kv.second[1]])) features.insert(kv.first);
-  }
-  std::map<LCT::internal::Edge_key, Curve_index> complex_curve;
-  for(auto e = c3t3.edges_in_complex_begin(); e != c3t3.edges_in_complex_end(); ++e) {
-    const Vertex_handle va = e->first->vertex(e->second), vb = e->first->vertex(e->third);
-    const int a = id.count(va) ? compact[id[va]] : -1;
-    const int b = id.count(vb) ? compact[id[vb]] : -1;
-    if(a < 0 || b < 0) continue;
-    features.insert(LCT::internal::edge_key(a, b));
-    complex_curve[LCT::internal::edge_key(a, b)] = c3t3.curve_index(*e);
-  }
-  std::vector<char> fixed(bp.size(), 0);
-  std::map<int, Corner_index> corner_of;
-  for(auto vit = c3t3.vertices_in_complex_begin(); vit != c3t3.vertices_in_complex_end(); ++vit) {
-    const Vertex_handle v = vit;
-    const auto it = id.find(v);
-    if(it == id.end() || compact[it->second] < 0) continue;
-    fixed[compact[it->second]] = 1;
-    corner_of[compact[it->second]] = c3t3.corner_index(v);
-  }
-  LCT::internal::Volume_boundary_3 b = LCT::internal::build_volume_boundary(bp, bf, feature_angle, features, fixed, true);
-  // our patch -> the complex's patch, our curve -> the complex's curve (if it is one)
-  std::map<int, Surface_patch_index> patch_of;
-  for(std::size_t f = 0; f < bf.size(); ++f) patch_of[b.face_patch[f]] = bf_patch[f];
-  std::map<int, Curve_index> curve_of;
-  for(const auto& e : b.edge_curve) {
-    const auto it = complex_curve.find(e.first);
-    if(it != complex_curve.end()) curve_of[e.second] = it->second;
-  }
+  LCT::internal::C3t3_import<C3T3> in;
+  LCT::internal::Volume_boundary_3 b = LCT::internal::import_c3t3(c3t3, feature_angle, in);
   // boundary vertices that move or are created land on the domain's own surface and curves
   const auto fallbacks = std::make_shared<std::size_t>(0);
-  LCT::internal::set_domain_projection(b, domain, patch_of, curve_of, fallbacks);
-  LCT::internal::Tet_mesh_3 m = LCT::internal::make_tet_mesh(pts, tets, subdomain, b, bmap);
-  std::vector<int> original(m.point.size(), -1); // mesh vertex -> boundary vertex (corners)
-  for(std::size_t i = 0; i < bmap.size(); ++i) original[bmap[i]] = int(i);
+  LCT::internal::set_domain_projection(b, domain, in.patch_of, in.curve_of, fallbacks);
+  LCT::internal::Tet_mesh_3 m = LCT::internal::make_tet_mesh(in.pts, in.tets, in.subdomain, b, in.bmap);
   const Mesh_optimization_return_code rc = LCT::internal::optimize_tet_mesh(m, b, metric, o, to, target, stats);
   if(stats) stats->tetrahedra.projection_fallbacks = *fallbacks;
-
-  // write back
-  std::vector<Eigen::Vector3d> P;
-  std::vector<std::array<int, 4>> T;
-  std::vector<int> S, old_index;
-  m.export_arrays(P, T, &S, nullptr, nullptr, nullptr, &old_index);
-  std::vector<typename Tr::Point> points;
-  for(const auto& x : P) points.push_back(typename Tr::Point(Bare_point(x[0], x[1], x[2])));
-  std::vector<std::array<int, 5>> cells;
-  for(std::size_t t = 0; t < T.size(); ++t) cells.push_back({{T[t][0], T[t][1], T[t][2], T[t][3], 0}});
-  std::vector<int> new_id(m.point.size(), -1);
-  for(std::size_t i = 0; i < old_index.size(); ++i) new_id[old_index[i]] = int(i);
-  std::map<std::array<int, 3>, Surface_patch_index> border;
-  for(const auto& kv : m.boundary_face) {
-    std::array<int, 3> f = {{new_id[kv.first.v[0]], new_id[kv.first.v[1]], new_id[kv.first.v[2]]}};
-    std::sort(f.begin(), f.end()); // the smallest first: a circular permutation of one orientation
-    border[f] = patch_of.at(kv.second);
-    border[{{f[0], f[2], f[1]}}] = patch_of.at(kv.second);
-  }
-  c3t3.clear();
-  std::vector<Vertex_handle> vh;
-  if(!CGAL::build_triangulation<Tr, true>(tr, points, cells, border, vh))
-    throw std::runtime_error("lct_optimize_mesh_3: rebuilding the triangulation failed");
-  // subdomain indices (build_triangulation took the int field; set the complex's own)
-  for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c) c->set_subdomain_index(Subdomain_index());
-  std::map<std::array<Vertex_handle, 4>, int> cell_sub;
-  for(std::size_t t = 0; t < T.size(); ++t) {
-    std::array<Vertex_handle, 4> key = {{vh[T[t][0] + 1], vh[T[t][1] + 1], vh[T[t][2] + 1], vh[T[t][3] + 1]}};
-    std::sort(key.begin(), key.end());
-    cell_sub[key] = S[t];
-  }
-  for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c) {
-    std::array<Vertex_handle, 4> key = {{c->vertex(0), c->vertex(1), c->vertex(2), c->vertex(3)}};
-    std::sort(key.begin(), key.end());
-    const auto it = cell_sub.find(key);
-    if(it != cell_sub.end()) c->set_subdomain_index(subdomain_of.at(it->second));
-  }
-  c3t3.rescan_after_load_of_triangulation();
-  // features and corners, vertex dimensions and indices
-  for(const auto& kv : m.feature_edge) {
-    const int a = new_id[int(kv.first >> 32)], bb = new_id[int(kv.first & 0xffffffffu)];
-    const auto it = curve_of.find(kv.second);
-    if(a < 0 || bb < 0 || it == curve_of.end()) continue;
-    c3t3.add_to_complex(vh[a + 1], vh[bb + 1], it->second);
-  }
-  // Mesh_3's protecting balls: c3t3.is_valid() asks the balls (weights) of the two ends of every
-  // edge in the complex to intersect, i.e. the balls to cover the curves. One radius for all
-  // feature vertices, 0.505 times the longest feature edge, does (the balls no longer keep other
-  // vertices out, which only the regular triangulation, not kept anyway, would need).
-  {
-    double longest = 0.;
-    for(auto e = c3t3.edges_in_complex_begin(); e != c3t3.edges_in_complex_end(); ++e)
-      longest = (std::max)(longest, std::sqrt(CGAL::to_double(CGAL::squared_distance(
-                                      tr.geom_traits().construct_point_3_object()(tr.point(e->first, e->second)),
-                                      tr.geom_traits().construct_point_3_object()(tr.point(e->first, e->third))))));
-    const double w = 0.505 * longest * 0.505 * longest;
-    for(auto e = c3t3.edges_in_complex_begin(); e != c3t3.edges_in_complex_end(); ++e)
-      for(const Vertex_handle h : {e->first->vertex(e->second), e->first->vertex(e->third)}) {
-        const Bare_point p = tr.geom_traits().construct_point_3_object()(tr.point(h));
-        h->set_point(typename Tr::Point(p, w));
-      }
-  }
-  for(std::size_t i = 0; i < old_index.size(); ++i) {
-    const int v = old_index[i];
-    const Vertex_handle h = vh[i + 1];
-    switch(m.kind[v]) {
-    case LCT::internal::TET_CORNER: {
-      const auto it = corner_of.find(original[v]);
-      if(it != corner_of.end()) c3t3.add_to_complex(h, it->second);
-      else { c3t3.set_dimension(h, 1); }
-      break;
-    }
-    case LCT::internal::TET_CURVE: {
-      c3t3.set_dimension(h, 1);
-      const auto it = curve_of.find(m.ref[v]);
-      if(it != curve_of.end()) c3t3.set_index(h, Index(it->second));
-      break;
-    }
-    case LCT::internal::TET_SURFACE:
-      c3t3.set_dimension(h, 2);
-      c3t3.set_index(h, Index(patch_of.at(m.ref[v])));
-      break;
-    default: {
-      c3t3.set_dimension(h, 3);
-      // the subdomain of one incident cell
-      const auto c = h->cell();
-      if(c3t3.is_in_complex(c)) c3t3.set_index(h, Index(c3t3.subdomain_index(c)));
-      break;
-    }
-    }
-  }
+  LCT::internal::export_c3t3(m, in, c3t3);
   return rc;
 }
 

@@ -34,6 +34,7 @@
 #include <functional>
 #include <limits>
 #include <list>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <random>
@@ -1705,3 +1706,62 @@ TEST(Optimizer2_Params, PaperModeRunNeverRaisesEnergy)
 }
 
 } // namespace
+
+// the manual's table of defaults (NamedParameters.txt) states the values of internal/defaults.h
+TEST(Defaults, ManualTableMatchesHeader)
+{
+  namespace d = CGAL::LCT::internal::defaults;
+  const std::string path = std::string(LCT_DATA_DIR) + "/../doc/LCT_mesh_optimization/NamedParameters.txt";
+  std::ifstream in(path);
+  ASSERT_TRUE(in.good()) << path;
+  // parameter -> (2D and surfaces, volumes); NaN: blank in the table
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  const std::map<std::string, std::pair<double, double>> expected = {
+    {"convergence", {d::convergence_ratio, none}},
+    {"freeze_bound", {d::vertex_freeze_bound, none}},
+    {"target_edge_length", {d::target_edge_length, d::volume_target_edge_length}},
+    {"edge_length_ratio", {d::edge_length_ratio, d::volume_edge_length_ratio}},
+    {"quality_guard", {d::quality_guard, d::volume_quality_guard}},
+    {"flip_area_floor", {d::flip_area_floor, none}},
+    {"valence_flip_tolerance", {d::valence_flip_tolerance, none}},
+    {"min_quality_target", {d::min_quality_target, none}},
+    {"time_limit", {d::maximum_running_time, none}},
+    {"max_iteration_number", {double(d::number_of_iterations), none}},
+    {"geometric_tolerance", {d::surface_geometric_tolerance, d::volume_geometric_tolerance}},
+    {"feature_angle", {d::feature_angle, d::feature_angle}},
+    {"sliver_bound", {none, d::sliver_bound}},
+  };
+  auto cell = [](const std::string& s) {
+    const auto a = s.find_first_not_of(' '), b = s.find_last_not_of(' ');
+    return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
+  };
+  auto same = [](const std::string& text, double v) {
+    if(std::isnan(v)) return text.empty();
+    return !text.empty() && std::abs(std::stod(text) - v) <= 1e-12 * std::max(1., std::abs(v));
+  };
+  std::set<std::string> seen;
+  std::string line;
+  while(std::getline(in, line)) {
+    if(line.rfind("| `", 0) != 0) continue;
+    std::vector<std::string> cells;
+    std::stringstream ss(line.substr(1));
+    std::string c;
+    while(std::getline(ss, c, '|')) cells.push_back(cell(c));
+    if(cells.size() < 3) continue;
+    const std::string name = cells[0].substr(1, cells[0].size() - 2);
+    const auto it = expected.find(name);
+    if(it == expected.end()) continue;
+    seen.insert(name);
+    EXPECT_TRUE(same(cells[1], it->second.first)) << name << ": manual says '" << cells[1] << "', defaults.h " << it->second.first;
+    EXPECT_TRUE(same(cells[2], it->second.second)) << name << " (volumes): manual says '" << cells[2] << "', defaults.h "
+                                                   << it->second.second;
+  }
+  EXPECT_EQ(seen.size(), expected.size()) << "rows missing from the manual's table of defaults";
+  // the option structures use the same table
+  const CGAL::LCT::internal::Optimizer_options o;
+  EXPECT_EQ(o.edge_length_ratio, d::edge_length_ratio);
+  EXPECT_EQ(o.quality_guard, d::quality_guard);
+  const CGAL::LCT::internal::Optimizer_options onp = CGAL::LCT::internal::options_from_np(CGAL::parameters::default_values());
+  EXPECT_EQ(onp.convergence, d::convergence_ratio);
+  EXPECT_EQ(onp.worst_element_target, d::min_quality_target);
+}

@@ -503,7 +503,7 @@ TEST(SurfaceRemeshing_, TangentStepMatchesFiniteDifferencesOfThe3DEnergy)
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1., 1.);
   const P3 N = P3(0.3, -0.5, 0.8).normalized();
-  const auto B = Surface_geometry<Uniform_3>::tangent_basis(N);
+  const auto B = tangent_basis(N);
   Eigen::Matrix3d A;
   A << 3, 1, 0.5, 1, 2, 0.2, 0.5, 0.2, 1.5;
   const P3 p0(0.05, -0.02, 0.03);

@@ -98,7 +98,7 @@ inline void tetrahedron_angles(const Simplex_points<3>& p, std::array<double, 6>
   Vec<3> n[4];
   const double vol6 = tetrahedron_face_normals(p, n);
   // edge (i, j) lies on the faces opposite the two other vertices k, l
-  const int E[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+  const auto& E = internal::tetrahedron_edges;
   double lmin = std::numeric_limits<double>::max();
   for(int e = 0; e < 6; ++e) {
     int kl[2], m = 0;

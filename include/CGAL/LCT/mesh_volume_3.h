@@ -39,7 +39,7 @@ Mesh_optimization_return_code mesh_volume_from_surface(const std::vector<Eigen::
   internal::Optimizer_options o;
   internal::Tet_options to;
   std::size_t target = 0;
-  double feature_angle = 60.;
+  double feature_angle = internal::defaults::feature_angle;
   internal::volume_options_from_np(np, o, to, target, feature_angle);
   const internal::Volume_boundary_3 b = internal::build_volume_boundary(points, faces, feature_angle);
   {

@@ -76,7 +76,7 @@ Mesh_optimization_return_code remesh_surface_arrays(std::vector<Vec<3>>& points,
                                                     const MetricField& metric, const Reference_surface& reference,
                                                     double tolerance, const Optimizer_options& o,
                                                     std::size_t target_vertices, Optimizer_statistics* stats,
-                                                    bool project = true)
+                                                    bool project = true, std::vector<int>* slots = nullptr)
 {
   Triangle_mesh<3> m;
   build_surface_mesh(points, faces, std::set<Edge_key>(features.begin(), features.end()), fixed, m);
@@ -117,14 +117,16 @@ Mesh_optimization_return_code remesh_surface_arrays(std::vector<Vec<3>>& points,
                                   return r;
                                 });
   }
-  export_surface_mesh(m, points, faces, &features);
+  export_surface_mesh(m, points, faces, &features, nullptr, slots);
   return rc;
 }
 
 /// simplification of a surface to about `target` vertices by CGAL's edge collapse
-/// (Lindstrom-Turk), feature edges constrained (never collapsed, their vertices kept)
+/// (Lindstrom-Turk), feature edges constrained (never collapsed, their vertices kept);
+/// `input_index`: the input vertex each output vertex was (moved, unless fixed)
 inline void simplify_surface(std::vector<Vec<3>>& points, std::vector<std::array<int, 3>>& faces,
-                             std::vector<Edge_key>& features, std::vector<char>& fixed, std::size_t target)
+                             std::vector<Edge_key>& features, std::vector<char>& fixed, std::size_t target,
+                             std::vector<int>* input_index = nullptr)
 {
   typedef CGAL::Simple_cartesian<double> SK;
   typedef CGAL::Surface_mesh<SK::Point_3> SM;
@@ -153,8 +155,10 @@ inline void simplify_surface(std::vector<Vec<3>>& points, std::vector<std::array
   points.clear();
   faces.clear();
   std::vector<char> fx;
+  if(input_index) input_index->clear();
   for(VI v : sm.vertices()) {
     id[v] = int(points.size());
+    if(input_index) input_index->push_back(int(std::size_t(v))); // no garbage collection: v is its input index
     const auto& q = sm.point(v);
     points.emplace_back(q.x(), q.y(), q.z());
     fx.push_back(vfix[v] ? 1 : 0);
@@ -176,7 +180,8 @@ Mesh_optimization_return_code remesh_surface_impl(std::vector<Eigen::Vector3d>& 
                                                   std::vector<std::pair<int, int>>& feature_edges,
                                                   const std::vector<int>& fixed_vertices, const MetricField& metric,
                                                   const internal::Reference_surface& reference, const NP& np,
-                                                  internal::Surface_remeshing_statistics* stats, bool freeze_border);
+                                                  internal::Surface_remeshing_statistics* stats, bool freeze_border,
+                                                  std::vector<int>* fixed_origin = nullptr);
 
 } // namespace internal
 
@@ -202,13 +207,15 @@ Mesh_optimization_return_code remesh_surface(std::vector<Eigen::Vector3d>& point
 namespace internal {
 
 /// remesh_surface(); `freeze_border`: the border edges and vertices stay as they are (patch
-/// remeshing, where the patch's border is shared with the faces around it)
+/// remeshing, where the patch's border is shared with the faces around it); `fixed_origin`: for
+/// each output vertex, its input index if it is a fixed vertex, else -1
 template <typename MetricField, typename NP>
 Mesh_optimization_return_code remesh_surface_impl(std::vector<Eigen::Vector3d>& points, std::vector<std::array<int, 3>>& faces,
                                                   std::vector<std::pair<int, int>>& feature_edges,
                                                   const std::vector<int>& fixed_vertices, const MetricField& metric,
                                                   const internal::Reference_surface& reference, const NP& np,
-                                                  internal::Surface_remeshing_statistics* stats, bool freeze_border)
+                                                  internal::Surface_remeshing_statistics* stats, bool freeze_border,
+                                                  std::vector<int>* fixed_origin)
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
@@ -220,7 +227,7 @@ Mesh_optimization_return_code remesh_surface_impl(std::vector<Eigen::Vector3d>& 
   const bool project = choose_parameter(get_parameter(np, CGAL::internal_np::do_project), true);
   // without projection the error splits could not lower the error: the error control is off
   const double rel_tol =
-    project ? choose_parameter(get_parameter(np, internal_np::geometric_tolerance), target > 0 ? 0. : 1e-4) : 0.;
+    project ? choose_parameter(get_parameter(np, internal_np::geometric_tolerance), target > 0 ? 0. : internal::defaults::surface_geometric_tolerance) : 0.;
   if(!(rel_tol >= 0)) throw Invalid_input_error("geometric_tolerance must be >= 0");
   internal::validate_surface(points, faces);
   std::vector<char> fixed(points.size(), 0);
@@ -238,11 +245,13 @@ Mesh_optimization_return_code remesh_surface_impl(std::vector<Eigen::Vector3d>& 
     for(const auto& e : features) fixed[e.first] = fixed[e.second] = 1;
   internal::Surface_remeshing_statistics st;
   st.input_vertices = points.size();
+  std::vector<int> input_index(points.size()); // the input vertex of each vertex of the start mesh
+  for(std::size_t i = 0; i < points.size(); ++i) input_index[i] = int(i);
   if(target > 0 && target < points.size()) {
     // the paper's initial mesh: the reference simplified to the vertex count
     Real_timer t;
     t.start();
-    internal::simplify_surface(points, faces, features, fixed, target);
+    internal::simplify_surface(points, faces, features, fixed, target, &input_index);
     st.simplification_seconds = t.time();
   } else if(target > points.size() && !o.refine) {
     throw Invalid_input_error("number_of_vertices above the input's count needs refinement (relaxation_only is set)");
@@ -250,9 +259,17 @@ Mesh_optimization_return_code remesh_surface_impl(std::vector<Eigen::Vector3d>& 
   st.initial_vertices = points.size();
   const std::size_t refine_target = (o.refine && target > 0) ? target : 0;
   internal::Optimizer_statistics os;
+  std::vector<int> slots;
   const Mesh_optimization_return_code rc =
     internal::remesh_surface_arrays(points, faces, features, fixed, metric, reference, rel_tol * reference.bbox_diagonal(),
-                                    o, refine_target, &os, project);
+                                    o, refine_target, &os, project, fixed_origin ? &slots : nullptr);
+  if(fixed_origin) {
+    fixed_origin->assign(points.size(), -1);
+    for(std::size_t i = 0; i < slots.size(); ++i) {
+      const int s = slots[i]; // a fixed vertex is never removed: its slot is its start-mesh index
+      if(s < int(fixed.size()) && fixed[s]) (*fixed_origin)[i] = input_index[s];
+    }
+  }
   static_cast<internal::Optimizer_statistics&>(st) = os;
   if(stats) *stats = st;
   feature_edges.assign(features.begin(), features.end());
@@ -381,7 +398,7 @@ Mesh_optimization_return_code anisotropic_remeshing(const FaceRange& face_range,
       else kept_features.emplace_back(a, b);
     }
   } else {
-    const double angle = choose_parameter(get_parameter(np, LCT::internal_np::feature_angle), 60.);
+    const double angle = choose_parameter(get_parameter(np, LCT::internal_np::feature_angle), LCT::internal::defaults::feature_angle);
     if(!(angle >= 0 && angle <= 180)) throw LCT::Invalid_input_error("feature_angle must be in [0, 180] degrees");
     for(const auto& e : LCT::internal::detect_feature_edges(patch_points, patch_faces, angle)) features.push_back(e);
   }
@@ -393,17 +410,19 @@ Mesh_optimization_return_code anisotropic_remeshing(const FaceRange& face_range,
                               CGAL::Static_boolean_property_map<vd, false>());
   for(vd v : vertices(pmesh))
     if(get(vcm, v) && local[id[v]] >= 0) fixed.push_back(local[id[v]]);
-  std::map<std::array<double, 3>, int> border_vertex; // position -> global index
+  std::vector<char> is_border(patch_points.size(), 0); // by local index
   for(const auto& e : border)
     for(int v : {e.first, e.second}) {
       fixed.push_back(v);
-      border_vertex[{{patch_points[v][0], patch_points[v][1], patch_points[v][2]}}] = global[v];
+      is_border[v] = 1;
     }
+  std::vector<int> origin; // per result vertex: its local input index if it is a fixed vertex
 
   // the reference: reference_mesh; else the patch (a copy), or the metric's own reference
   // (curvature field) or a copy of the input
   auto run = [&](const LCT::internal::Reference_surface& ref) {
-    return LCT::internal::remesh_surface_impl(patch_points, patch_faces, features, fixed, metric, ref, np, nullptr, patch);
+    return LCT::internal::remesh_surface_impl(patch_points, patch_faces, features, fixed, metric, ref, np, nullptr, patch,
+                                              &origin);
   };
   Mesh_optimization_return_code rc;
   const PolygonMesh* refmesh = choose_parameter(get_parameter(np, LCT::internal_np::reference_mesh), static_cast<const PolygonMesh*>(nullptr));
@@ -424,11 +443,15 @@ Mesh_optimization_return_code anisotropic_remeshing(const FaceRange& face_range,
   std::vector<Eigen::Vector3d> out_points;
   for(std::size_t g = 0; g < all_points.size(); ++g)
     if(local[g] < 0) { new_id[g] = int(out_points.size()); out_points.push_back(all_points[g]); }
-  for(const auto& kv : border_vertex) { new_id[kv.second] = int(out_points.size()); out_points.push_back(all_points[kv.second]); }
+  // the border vertices of the patch, tracked by index through the remeshing (they never move)
+  std::vector<int> border_global(patch_points.size(), -1); // per result vertex: its global index
+  for(std::size_t i = 0; i < patch_points.size(); ++i)
+    if(origin[i] >= 0 && is_border[origin[i]]) border_global[i] = global[origin[i]];
+  for(std::size_t i = 0; i < patch_points.size(); ++i)
+    if(border_global[i] >= 0) { new_id[border_global[i]] = int(out_points.size()); out_points.push_back(all_points[border_global[i]]); }
   std::vector<int> result_id(patch_points.size());
   for(std::size_t i = 0; i < patch_points.size(); ++i) {
-    const auto it = border_vertex.find({{patch_points[i][0], patch_points[i][1], patch_points[i][2]}});
-    if(it != border_vertex.end()) result_id[i] = new_id[it->second];
+    if(border_global[i] >= 0) result_id[i] = new_id[border_global[i]];
     else { result_id[i] = int(out_points.size()); out_points.push_back(patch_points[i]); }
   }
   std::vector<std::array<int, 3>> out_faces;
@@ -459,11 +482,8 @@ Mesh_optimization_return_code anisotropic_remeshing(const FaceRange& face_range,
     };
     for(const auto& e : features) {
       // a border edge of the patch is a feature only if it was one
-      const auto ia = border_vertex.find({{patch_points[e.first][0], patch_points[e.first][1], patch_points[e.first][2]}});
-      const auto ib = border_vertex.find({{patch_points[e.second][0], patch_points[e.second][1], patch_points[e.second][2]}});
-      if(patch && ia != border_vertex.end() && ib != border_vertex.end() &&
-         !given.count(LCT::internal::edge_key(ia->second, ib->second)))
-        continue;
+      const int ga = border_global[e.first], gb = border_global[e.second];
+      if(patch && ga >= 0 && gb >= 0 && !given.count(LCT::internal::edge_key(ga, gb))) continue;
       mark(result_id[e.first], result_id[e.second]);
     }
     for(const auto& e : kept_features) mark(new_id[e.first], new_id[e.second]);

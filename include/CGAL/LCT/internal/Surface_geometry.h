@@ -23,7 +23,7 @@
 #include <CGAL/LCT/internal/vertex_relaxation.h>
 #include <CGAL/LCT/internal/metric_tensors.h>
 #include <CGAL/LCT/internal/Triangle_mesh.h>
-#include <CGAL/LCT/internal/Triangle_optimizer.h>
+#include <CGAL/LCT/internal/Planar_geometry_2.h> // Local_triangle
 #include <CGAL/LCT/Exceptions.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -330,15 +330,6 @@ struct Surface_geometry
     (void)a;
     const double l = n.norm();
     return l > 0 ? Vec<3>(n / l) : reference.normal(m.point[a]);
-  }
-  static Eigen::Matrix<double, 3, 2> tangent_basis(const Vec<3>& N)
-  {
-    const Vec<3> x = std::abs(N[0]) < 0.9 ? Vec<3>::UnitX() : Vec<3>::UnitY();
-    const Vec<3> U = (x - x.dot(N) * N).normalized();
-    Eigen::Matrix<double, 3, 2> B;
-    B.col(0) = U;
-    B.col(1) = N.cross(U);
-    return B;
   }
 
   Point displaced(const Mesh& m, int a, const Point& base, const Vec<2>& d) const

@@ -211,6 +211,21 @@ inline Vec<D> constrained_newton_step(const Vec<D>& g, const Mat<D>& h,
   return -(B * x);
 }
 
+/// an orthonormal basis (u, n x u) of the plane orthogonal to the unit vector n: the tangent plane
+/// of a surface vertex (surfaces and volume boundaries)
+inline Eigen::Matrix<double, 3, 2> tangent_basis(const Vec<3>& n)
+{
+  const Vec<3> x = std::abs(n[0]) < 0.9 ? Vec<3>::UnitX() : Vec<3>::UnitY();
+  const Vec<3> u = (x - x.dot(n) * n).normalized();
+  Eigen::Matrix<double, 3, 2> B;
+  B.col(0) = u;
+  B.col(1) = n.cross(u);
+  return B;
+}
+
+/// the six edges of a tetrahedron (v0, v1, v2, v3), as pairs of local vertex indices
+constexpr int tetrahedron_edges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+
 } // namespace internal
 } // namespace LCT
 } // namespace CGAL

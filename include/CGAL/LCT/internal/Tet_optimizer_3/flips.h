@@ -1,0 +1,139 @@
+// Copyright (c) 2026 LCT_mesh_optimization contributors. All rights reserved.
+// This file is part of the LCT_mesh_optimization package for CGAL.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s)     : LCT_mesh_optimization contributors
+#ifndef CGAL_LCT_INTERNAL_TET_OPTIMIZER_3_FLIPS_H
+#define CGAL_LCT_INTERNAL_TET_OPTIMIZER_3_FLIPS_H
+
+// Tet_optimizer_3: the 2-3 flips and the flip pass (energy flips of Section 3.3; the dihedral and
+// radius-edge criteria of the post-passes).
+// Included by Tet_optimizer_3.h.
+
+#include <CGAL/LCT/internal/Tet_optimizer_3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace CGAL {
+namespace LCT {
+namespace internal {
+
+/// may the tetrahedra `ot` be replaced by `nt` under criterion c?
+template <typename MetricField>
+bool Tet_optimizer_3<MetricField>::better(const std::vector<Tet>& nt, const std::vector<Tet>& ot, Criterion c) const
+{
+  const Tet_mesh_3& m = m_mesh;
+  if(c == ENERGY) {
+    double eo = 0., en = 0., qo = 1., qn = 1.;
+    for(const Tet& t : ot) eo += m.energy(t);
+    for(const Tet& t : nt) en += m.energy(t);
+    if(!(en < eo * (1. - 1e-12))) return false;
+    if(m_opt.quality_guard <= 0) return true;
+    for(const Tet& t : ot) qo = std::min(qo, m.mean_ratio(t));
+    for(const Tet& t : nt) qn = std::min(qn, m.mean_ratio(t));
+    return !quality_guard_rejects(qn, qo, m_opt.quality_guard);
+  }
+  double qo = 180., qn = 180.;
+  for(const Tet& t : ot) qo = std::min(qo, criterion_quality(t, c));
+  for(const Tet& t : nt) qn = std::min(qn, criterion_quality(t, c));
+  return qn > qo + 1e-9;
+}
+
+template <typename MetricField>
+bool Tet_optimizer_3<MetricField>::volumes_ok(const std::vector<Tet>& nt, double old_volume) const
+{
+  double s = 0.;
+  for(const Tet& t : nt) {
+    const double v = m_mesh.volume(t);
+    if(!(v > m_floor)) return false;
+    s += v;
+  }
+  return std::abs(s - old_volume) <= 1e-9 * old_volume;
+}
+
+/// 2-3 flip of the face of tet t opposite its vertex k
+template <typename MetricField>
+bool Tet_optimizer_3<MetricField>::try_flip_23(int t, int k, Criterion c)
+{
+  Tet_mesh_3& m = m_mesh;
+  const Tet T = m.tet[t];
+  const int d = T[k];
+  int a = T[(k + 1) % 4], b = T[(k + 2) % 4], cc = T[(k + 3) % 4];
+  if(m.face_patch(a, b, cc) >= 0) return false;
+  int u = -1;
+  for(int x : m.inc[a])
+    if(x != t && Tet_mesh_3::has(m.tet[x], b) && Tet_mesh_3::has(m.tet[x], cc)) { u = x; break; }
+  if(u < 0) return false;
+  int e = -1;
+  for(int x : m.tet[u]) if(x != a && x != b && x != cc) e = x;
+  if(m.edge_exists(d, e)) return false;
+  if(m.volume({{a, b, cc, d}}) < 0) std::swap(b, cc);
+  m_new = {{{a, b, e, d}}, {{b, cc, e, d}}, {{cc, a, e, d}}};
+  m_old = {m.tet[t], m.tet[u]};
+  if(!volumes_ok(m_new, m.volume(m_old[0]) + m.volume(m_old[1]))) return false;
+  if(!better(m_new, m_old, c)) return false;
+  m.replace({t, u}, m_new);
+  ++m_tstats.flips_23;
+  return true;
+}
+
+/// flips until none applies, starting from the tetrahedra in `stack` (all when empty); an edge
+/// or face that was tried is tried again only once a flip changed a tetrahedron around it
+template <typename MetricField>
+std::size_t Tet_optimizer_3<MetricField>::flip_pass(Criterion c, std::vector<int> stack)
+{
+  Tet_mesh_3& m = m_mesh;
+  if(stack.empty())
+    for(int t = 0; t < int(m.tet.size()); ++t) if(m.alive[t]) stack.push_back(t);
+  if(m_in_stack.size() < m.tet.size()) m_in_stack.resize(m.tet.size(), 0);
+  std::vector<int> uniq;
+  for(int t : stack) if(!m_in_stack[t]) { m_in_stack[t] = 1; uniq.push_back(t); }
+  stack.swap(uniq);
+  m_tried_edges.clear();
+  m_tried_faces.clear();
+  ++m_tstats.flip_passes;
+  std::size_t n = 0;
+  const std::size_t cap = 50 * (m.number_of_tetrahedra() + 10);
+  const auto& E = tetrahedron_edges;
+  while(!stack.empty() && n < cap) {
+    const int t = stack.back();
+    stack.pop_back();
+    if(t < int(m_in_stack.size())) m_in_stack[t] = 0;
+    if(!m.alive[t]) continue;
+    ++m_tstats.flip_candidates;
+    const Tet T = m.tet[t];
+    bool done = false;
+    for(int k = 0; k < 4 && !done; ++k) {
+      const Tet_face_key f(T[(k + 1) % 4], T[(k + 2) % 4], T[(k + 3) % 4]);
+      if(m_tried_faces.count(f)) continue;
+      done = try_flip_23(t, k, c);
+      if(!done) m_tried_faces.insert(f);
+    }
+    for(int e = 0; e < 6 && !done; ++e) {
+      const std::uint64_t key = tet_edge_key(T[E[e][0]], T[E[e][1]]);
+      if(m_tried_edges.count(key)) continue;
+      done = try_edge_removal(T[E[e][0]], T[E[e][1]], c);
+      if(!done) m_tried_edges.insert(key);
+    }
+    if(!done) continue;
+    ++n;
+    // every edge and face whose neighbourhood changed is an edge or face of a new tetrahedron
+    if(m_in_stack.size() < m.tet.size()) m_in_stack.resize(m.tet.size(), 0);
+    for(int x : m.last_added) {
+      const Tet& X = m.tet[x];
+      for(int e = 0; e < 6; ++e) m_tried_edges.erase(tet_edge_key(X[E[e][0]], X[E[e][1]]));
+      for(int k = 0; k < 4; ++k) m_tried_faces.erase(Tet_face_key(X[(k + 1) % 4], X[(k + 2) % 4], X[(k + 3) % 4]));
+      if(!m_in_stack[x]) { m_in_stack[x] = 1; stack.push_back(x); }
+    }
+  }
+  for(int t : stack) if(t < int(m_in_stack.size())) m_in_stack[t] = 0;
+  m_stats.flips += n;
+  return n;
+}
+
+} // namespace internal
+} // namespace LCT
+} // namespace CGAL
+
+#endif // CGAL_LCT_INTERNAL_TET_OPTIMIZER_3_FLIPS_H

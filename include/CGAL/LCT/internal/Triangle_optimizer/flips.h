@@ -1,0 +1,154 @@
+// Copyright (c) 2026 LCT_mesh_optimization contributors. All rights reserved.
+// This file is part of the LCT_mesh_optimization package for CGAL.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s)     : LCT_mesh_optimization contributors
+#ifndef CGAL_LCT_INTERNAL_TRIANGLE_OPTIMIZER_FLIPS_H
+#define CGAL_LCT_INTERNAL_TRIANGLE_OPTIMIZER_FLIPS_H
+
+// Triangle_optimizer: the energy flips (Section 3.3: flip an edge when the energy of its two triangles decreases,
+// until none applies) and the valence-regularising flips (a departure, see the manual).
+// Included by Triangle_optimizer.h.
+
+#include <CGAL/LCT/internal/Triangle_optimizer.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace CGAL {
+namespace LCT {
+namespace internal {
+
+/// flips until none applies; returns the number of flips. With only_moved, the candidates are
+/// the edges of the triangles around the vertices moved, split in or kept by a collapse since
+/// the previous flip pass (the only edges whose flip test can have changed); the list is reset.
+template <typename Geometry>
+std::size_t Triangle_optimizer<Geometry>::flip_pass(bool only_moved)
+{
+  Mesh& m = m_mesh;
+  std::vector<std::pair<int, int>>& stack = m_flip_stack;
+  stack.clear();
+  if(!only_moved) {
+    for(int t = 0; t < int(m.v.size()); ++t)
+      if(m.alive[t])
+        for(int i = 0; i < 3; ++i)
+          if(m.n[t][i] > t && m.eseg[t][i] < 0) stack.emplace_back(t, i);
+  } else {
+    m_tri_stamp.resize(m.v.size(), 0);
+    ++m_stamp;
+    for(int a : m_moved) {
+      if(!m.vertex_alive(a)) continue;
+      m.star(a, m_star);
+      for(int t : m_star) {
+        if(t >= int(m_tri_stamp.size())) m_tri_stamp.resize(m.v.size(), 0);
+        if(m_tri_stamp[t] == m_stamp) continue;
+        m_tri_stamp[t] = m_stamp;
+        for(int i = 0; i < 3; ++i)
+          if(m.n[t][i] >= 0 && m.eseg[t][i] < 0) stack.emplace_back(t, i);
+      }
+    }
+  }
+  m_moved.clear();
+  std::size_t nf = 0;
+  const std::size_t cap = 50 * m.number_of_triangles() + 1000;
+  while(!stack.empty() && nf < cap) {
+    auto [t, i] = stack.back();
+    stack.pop_back();
+    if(!m.alive[t] || m.n[t][i] < 0 || m.eseg[t][i] >= 0) continue;
+    if(!flip_improves(t, i)) continue;
+    const int t2 = m.n[t][i];
+    if(!m.flip_is_topologically_valid(t, i)) continue;
+    m.flip(t, i);
+    ++nf;
+    for(int k = 0; k < 3; ++k) {
+      if(m.n[t][k] >= 0 && m.n[t][k] != t2 && m.eseg[t][k] < 0) stack.emplace_back(t, k);
+      if(m.n[t2][k] >= 0 && m.n[t2][k] != t && m.eseg[t2][k] < 0) stack.emplace_back(t2, k);
+    }
+    for(int k = 0; k < 3; ++k) { this->wake(m.v[t][k]); this->wake(m.v[t2][k]); }
+  }
+  m_stats.flips += nf;
+  return nf;
+}
+
+/// flip test: new triangles valid, E_new < (1 + tol) E_old, quality guard
+template <typename Geometry>
+bool Triangle_optimizer<Geometry>::flip_acceptable(int t, int i, double tol) const
+{
+  const Mesh& m = m_mesh;
+  const int t2 = m.n[t][i];
+  const int i2 = m.neighbor_index(t2, t);
+  const int a = m.v[t][i], b = m.v[t][next3(i)], c = m.v[t][prev3(i)], d = m.v[t2][i2];
+  const Local_triangle L1 = local(a, b, d), L2 = local(d, c, a);
+  // new triangles must be positively oriented and not degenerate
+  if(!(signed_volume<2>(L1.P) > m_area_floor) || !(signed_volume<2>(L2.P) > m_area_floor)) return false;
+  const Local_triangle L0 = local(t), L3 = local(t2);
+  const bool guard = m_opt.quality_guard > 0;
+  double q[4] = {1., 1., 1., 1.};
+  const double e_old = triangle_energy_quality(L0.P, L0.H, guard ? &q[0] : nullptr) +
+                       triangle_energy_quality(L3.P, L3.H, guard ? &q[1] : nullptr);
+  const double e_new = triangle_energy_quality(L1.P, L1.H, guard ? &q[2] : nullptr) +
+                       triangle_energy_quality(L2.P, L2.H, guard ? &q[3] : nullptr);
+  if(!(e_new < e_old * (1. + tol))) return false;
+  if(guard && quality_guard_rejects(std::min(q[2], q[3]), std::min(q[0], q[1]), m_opt.quality_guard)) return false;
+  const Vec<3> n0 = normal(t) + normal(t2);
+  return m_geom.fold_free(m.point[a], m.point[b], m.point[d], n0) && m_geom.fold_free(m.point[d], m.point[c], m.point[a], n0);
+}
+
+template <typename Geometry>
+void Triangle_optimizer<Geometry>::compute_valences()
+{
+  Mesh& m = m_mesh;
+  m_valence.assign(m.point.size(), 0);
+  m_open.assign(m.point.size(), 0);
+  for(int t = 0; t < int(m.v.size()); ++t)
+    if(m.alive[t])
+      for(int i = 0; i < 3; ++i) {
+        if(m.n[t][i] < 0) m_open[m.v[t][next3(i)]] = m_open[m.v[t][prev3(i)]] = 1;
+        // count each edge once: interior edges from the smaller-index triangle, boundary edges always
+        if(m.n[t][i] >= 0 && m.n[t][i] < t) continue;
+        m_valence[m.v[t][next3(i)]]++;
+        m_valence[m.v[t][prev3(i)]]++;
+      }
+}
+
+/// flips that make the valences more regular (target 6 inside, 4 on the boundary) at a bounded
+/// energy cost: E_new <= (1 + valence_tolerance) E_old, with the quality guard
+template <typename Geometry>
+std::size_t Triangle_optimizer<Geometry>::valence_flip_pass()
+{
+  Mesh& m = m_mesh;
+  if(m_opt.valence_tolerance < 0) return 0;
+  compute_valences();
+  std::size_t nf = 0;
+  for(int t = 0; t < int(m.v.size()); ++t) {
+    if(!m.alive[t]) continue;
+    for(int i = 0; i < 3; ++i) {
+      const int t2 = m.n[t][i];
+      if(t2 < 0 || m.eseg[t][i] >= 0) continue;
+      const int i2 = m.neighbor_index(t2, t);
+      const int a = m.v[t][i], b = m.v[t][next3(i)], c = m.v[t][prev3(i)], d = m.v[t2][i2];
+      const int before = valence_cost(a, m_valence[a]) + valence_cost(d, m_valence[d]) +
+                         valence_cost(b, m_valence[b]) + valence_cost(c, m_valence[c]);
+      const int after = valence_cost(a, m_valence[a] + 1) + valence_cost(d, m_valence[d] + 1) +
+                        valence_cost(b, m_valence[b] - 1) + valence_cost(c, m_valence[c] - 1);
+      if(after >= before) continue;
+      if(m_valence[b] <= 3 || m_valence[c] <= 3) continue;
+      if(!flip_acceptable(t, i, m_opt.valence_tolerance)) continue;
+      if(!m.flip_is_topologically_valid(t, i)) continue;
+      m.flip(t, i);
+      m_valence[a]++; m_valence[d]++; m_valence[b]--; m_valence[c]--;
+      for(int k = 0; k < 3; ++k) { this->wake(m.v[t][k]); this->wake(m.v[t2][k]); }
+      m_moved.push_back(a);
+      ++nf;
+      break; // t changed
+    }
+  }
+  m_stats.flips += nf;
+  return nf;
+}
+
+} // namespace internal
+} // namespace LCT
+} // namespace CGAL
+
+#endif // CGAL_LCT_INTERNAL_TRIANGLE_OPTIMIZER_FLIPS_H
