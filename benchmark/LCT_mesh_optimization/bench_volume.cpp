@@ -237,6 +237,32 @@ void subdomain_case(bool peers)
   print(complex_row("CGAL chain mesh + lct_optimize_mesh_3 relaxation (vertex count kept)", chain, metric, t.time()));
 }
 
+/// how far the boundary of `out` is from the input surface (pts, faces), relative to its
+/// bounding-box diagonal (vertices; face centroids and edge midpoints), and its volume against
+/// the input's
+void print_boundary_fidelity(const std::vector<P3>& pts, const std::vector<std::array<int, 3>>& faces,
+                             const CGAL::LCT::Tetrahedral_mesh_3& out)
+{
+  const CGAL::LCT::internal::Reference_surface input(pts, faces);
+  P3 lo = pts[0], hi = pts[0];
+  for(const P3& x : pts) { lo = lo.cwiseMin(x); hi = hi.cwiseMax(x); }
+  const double diag = (hi - lo).norm();
+  double dv = 0., df = 0.;
+  auto d = [&](const P3& x) { return (input.project(x) - x).norm(); };
+  for(const auto& t : out.boundary_faces) {
+    for(int k = 0; k < 3; ++k) {
+      dv = std::max(dv, d(out.points[t[k]]));
+      df = std::max(df, d(0.5 * (out.points[t[k]] + out.points[t[(k + 1) % 3]])));
+    }
+    df = std::max(df, d((out.points[t[0]] + out.points[t[1]] + out.points[t[2]]) / 3.));
+  }
+  double v_in = 0., v_out = 0.;
+  for(const auto& f : faces) v_in += pts[f[0]].dot(pts[f[1]].cross(pts[f[2]])) / 6.;
+  for(const auto& t : out.tetrahedra)
+    v_out += (out.points[t[1]] - out.points[t[0]]).dot((out.points[t[2]] - out.points[t[0]]).cross(out.points[t[3]] - out.points[t[0]])) / 6.;
+  std::cout << "    boundary on the input surface: vertices within " << sci(dv / diag) << " of the diagonal, faces within "
+            << sci(df / diag) << "; volume " << fmt(100. * (v_out - v_in) / v_in, 3) << "% of the input's\n";
+}
 } // namespace
 
 int main(int argc, char** argv)
@@ -274,7 +300,9 @@ int main(int argc, char** argv)
       print(lct);
       std::cout << "    slivers before/after the sliver pass: " << st.tetrahedra.slivers_before << "/" << st.tetrahedra.slivers_after
                 << ", relaxation " << fmt(st.optimizer.relaxation_seconds, 2) << " s and quality post-passes "
-                << fmt(st.tetrahedra.post_seconds, 2) << " s of " << fmt(st.optimizer.seconds, 2) << " s\n";
+                << fmt(st.tetrahedra.post_seconds, 2) << " s of " << fmt(st.optimizer.seconds, 2) << " s, "
+                << fmt(1000. * lct.seconds / double(lct.vertices), 2) << " ms per vertex\n";
+      if(metric.ball) print_boundary_fidelity(pts, faces, out);
       if(!peers) continue;
       // TetGen's isotropic quality mesher, maximum volume chosen for about our vertex count
       double vol = 0.;

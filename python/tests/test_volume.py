@@ -104,7 +104,16 @@ def test_make_mesh_3_ball_matches_lct_mesh_3(tmp_path):
     assert len(r.points) == len(m.points)
     assert r.report["inverted"] == 0 and r.report["slivers"] == 0 < before["slivers"]
     assert r.report["dihedral_min"]["min"] > before["dihedral_min"]["min"] + 10
-    ref = run_tool("lct_mesh_3", ["--initial", f, "--metric", "uniform", "--metric-scale", 8, "--no-refine"], tmp_path)
+    # meshio reads a MeshVersionFormatted 1 file (as CGAL writes them) in single precision: the
+    # tool gets the coordinates Python got, written in full precision
+    g = tmp_path / "ball_as_read.mesh"
+    with open(g, "w") as out:
+        out.write("MeshVersionFormatted 2\nDimension 3\nVertices\n%d\n" % len(m.points))
+        out.writelines("%r %r %r 0\n" % tuple(float(c) for c in x) for x in m.points)
+        out.write("Tetrahedra\n%d\n" % len(m.tetrahedra))
+        out.writelines("%d %d %d %d %d\n" % (t[0] + 1, t[1] + 1, t[2] + 1, t[3] + 1, s) for t, s in zip(m.tetrahedra, m.subdomains))
+        out.write("End\n")
+    ref = run_tool("lct_mesh_3", ["--initial", g, "--metric", "uniform", "--metric-scale", 8, "--no-refine"], tmp_path)
     assert_same_report(r.report, ref, KEYS)
 
 

@@ -8,6 +8,7 @@
 #include <CGAL/LCT/Functor_metric_field.h>
 #include <CGAL/LCT/IO/Medit.h>
 #include <gtest/gtest.h>
+#include "test_meshes.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -374,6 +375,60 @@ TEST(Volume3_, BoxMeshingFromTetGenFollowsAnAnisotropicMetric)
   const std::size_t nv = again.points.size();
   CGAL::LCT::optimize_tetrahedral_mesh(again, metric, CGAL::LCT::parameters::relaxation_only(true).number_of_iterations(3));
   EXPECT_EQ(again.points.size(), nv);
+}
+
+// Issue 12, item 2: a closed surface given as a sample of a smooth one (an icosphere). The
+// boundary vertices of the result lie on the input triangles, its boundary faces within the
+// boundary tolerance of them (the volume is not flattened), and the smooth sample gets no
+// invented feature curve or corner.
+TEST(Volume3_, SmoothSampleBoundaryStaysOnTheInputSurface)
+{
+  std::vector<P3> p;
+  lct_test::Faces f;
+  lct_test::icosphere(3, 1., p, f); // 642 vertices
+  const CGAL::LCT::Uniform_metric_field<3> metric(P3(100., 25., 25.).asDiagonal().toDenseMatrix());
+  CGAL::LCT::Tetrahedral_mesh_3 out;
+  CGAL::LCT::mesh_volume_from_surface(p, f, metric, out);
+  const auto q = CGAL::LCT::compute_quality_report_3(out.points, out.tetrahedra, metric);
+  EXPECT_EQ(q.inverted, 0u);
+  EXPECT_EQ(q.slivers, 0u);
+  EXPECT_GT(q.theta.avg, 40.);
+  const CGAL::LCT::internal::Reference_surface input(p, f);
+  P3 lo = p[0], hi = p[0];
+  for(const P3& x : p) { lo = lo.cwiseMin(x); hi = hi.cwiseMax(x); }
+  const double diag = (hi - lo).norm();
+  std::set<int> bv;
+  double d_vertex = 0., d_face = 0.;
+  for(const auto& t : out.boundary_faces) {
+    for(int k = 0; k < 3; ++k) {
+      bv.insert(t[k]);
+      const P3& x = out.points[t[k]];
+      d_vertex = std::max(d_vertex, (input.project(x) - x).norm());
+      const P3 mid = 0.5 * (x + out.points[t[(k + 1) % 3]]);
+      d_face = std::max(d_face, (input.project(mid) - mid).norm());
+    }
+    const P3 c = (out.points[t[0]] + out.points[t[1]] + out.points[t[2]]) / 3.;
+    d_face = std::max(d_face, (input.project(c) - c).norm());
+  }
+  double v_in = 0., v_out = 0., area = 0.;
+  for(const auto& t : f) {
+    v_in += p[t[0]].dot(p[t[1]].cross(p[t[2]])) / 6.;
+    area += 0.5 * (p[t[1]] - p[t[0]]).cross(p[t[2]] - p[t[0]]).norm();
+  }
+  for(const auto& t : out.tetrahedra)
+    v_out += signed_volume<3>({{out.points[t[0]], out.points[t[1]], out.points[t[2]], out.points[t[3]]}});
+  std::printf("icosphere 642: %zu vertices (%zu on the boundary), dihedral min/avg %.2f/%.2f, boundary vertices "
+              "%.2e diag off the input, faces %.2e diag, volume %+.3f%%\n", q.vertices, bv.size(), q.theta.min,
+              q.theta.avg, d_vertex / diag, d_face / diag, 100. * (v_out - v_in) / v_in);
+  EXPECT_GT(bv.size(), 200u);
+  EXPECT_LE(d_vertex, 1e-9 * diag);
+  // measured (g++ -O2): 1813 vertices, 581 on the boundary, faces 2.9999e-3 diag (the error
+  // control splits beyond the tolerance, every other operation stays within it), volume -1.15%
+  // (the metric's 0.2-long tangential edges sag 5e-3 on the unit sphere)
+  const double tol = CGAL::LCT::internal::defaults::volume_geometric_tolerance * diag;
+  EXPECT_LE(d_face, tol);
+  EXPECT_LT(std::abs(v_out - v_in), area * tol); // within the tolerance everywhere
+  for(int v : bv) EXPECT_EQ(out.dimensions[v], 2) << "vertex " << v << " of the smooth sample is on a feature";
 }
 
 TEST(Volume3_, BadInputGivesClearErrors)

@@ -92,22 +92,13 @@ inline double tetrahedron_min_dihedral(const Simplex_points<3>& p)
   return 180. - std::acos(cmin) * 180. / M_PI;
 }
 
-/// the six dihedral angles (degrees) and the radius-edge ratio of a tetrahedron (Euclidean)
-inline void tetrahedron_angles(const Simplex_points<3>& p, std::array<double, 6>& dihedral, double& rho)
+/// the radius-edge ratio of a tetrahedron (Euclidean): circumradius over shortest edge; infinite
+/// when it is flat or has a zero-length edge
+inline double tetrahedron_radius_edge(const Simplex_points<3>& p)
 {
-  Vec<3> n[4];
-  const double vol6 = tetrahedron_face_normals(p, n);
-  // edge (i, j) lies on the faces opposite the two other vertices k, l
   const auto& E = internal::tetrahedron_edges;
   double lmin = std::numeric_limits<double>::max();
-  for(int e = 0; e < 6; ++e) {
-    int kl[2], m = 0;
-    for(int v = 0; v < 4; ++v)
-      if(v != E[e][0] && v != E[e][1]) kl[m++] = v;
-    const double c = std::max(-1., std::min(1., n[kl[0]].dot(n[kl[1]])));
-    dihedral[e] = vol6 == 0. ? 0. : 180. - std::acos(c) * 180. / M_PI;
-    lmin = std::min(lmin, (p[E[e][0]] - p[E[e][1]]).norm());
-  }
+  for(int e = 0; e < 6; ++e) lmin = std::min(lmin, (p[E[e][0]] - p[E[e][1]]).norm());
   // circumcentre: solve 2 (p_i - p_0) . x = |p_i|^2 - |p_0|^2
   Mat<3> A;
   Vec<3> rhs;
@@ -116,9 +107,26 @@ inline void tetrahedron_angles(const Simplex_points<3>& p, std::array<double, 6>
     rhs[i] = p[i + 1].squaredNorm() - p[0].squaredNorm();
   }
   const double det = A.determinant();
-  if(det == 0. || lmin == 0.) { rho = std::numeric_limits<double>::infinity(); return; }
+  if(det == 0. || lmin == 0.) return std::numeric_limits<double>::infinity();
   const Vec<3> c = A.partialPivLu().solve(rhs);
-  rho = (c - p[0]).norm() / lmin;
+  return (c - p[0]).norm() / lmin;
+}
+
+/// the six dihedral angles (degrees) and the radius-edge ratio of a tetrahedron (Euclidean)
+inline void tetrahedron_angles(const Simplex_points<3>& p, std::array<double, 6>& dihedral, double& rho)
+{
+  Vec<3> n[4];
+  const double vol6 = tetrahedron_face_normals(p, n);
+  // edge (i, j) lies on the faces opposite the two other vertices k, l
+  const auto& E = internal::tetrahedron_edges;
+  for(int e = 0; e < 6; ++e) {
+    int kl[2], m = 0;
+    for(int v = 0; v < 4; ++v)
+      if(v != E[e][0] && v != E[e][1]) kl[m++] = v;
+    const double c = std::max(-1., std::min(1., n[kl[0]].dot(n[kl[1]])));
+    dihedral[e] = vol6 == 0. ? 0. : 180. - std::acos(c) * 180. / M_PI;
+  }
+  rho = tetrahedron_radius_edge(p);
 }
 
 } // namespace internal

@@ -112,14 +112,38 @@ public:
       id = int(tet.size());
       tet.push_back(t); alive.push_back(1); subdomain.push_back(sub);
     }
-    for(int v : t) inc[v].push_back(id);
+    for(int v : t) { inc[v].push_back(id); stamp(v); }
     ++n_tets;
     return id;
+  }
+
+  /// change stamps: a vertex is stamped when a tetrahedron containing it is created or removed,
+  /// or when it or a neighbour moves (stamp_star); the flips skip what failed and has not
+  /// changed since
+  std::vector<std::uint64_t> vertex_stamp;
+  std::uint64_t stamp_counter = 0;
+  std::uint64_t stamp(int v)
+  {
+    if(v >= int(vertex_stamp.size())) vertex_stamp.resize(point.size(), 0);
+    return vertex_stamp[v] = ++stamp_counter;
+  }
+  /// v moved: v and its neighbours
+  void stamp_star(int v)
+  {
+    stamp(v);
+    for(int t : inc[v]) for(int x : tet[t]) stamp(x);
+  }
+  /// has a vertex of t changed since stamp s?
+  bool changed_since(const Tet& t, std::uint64_t s) const
+  {
+    for(int v : t) if(v >= int(vertex_stamp.size()) || vertex_stamp[v] >= s) return true;
+    return false;
   }
 
   void remove_tet(int id)
   {
     for(int v : tet[id]) {
+      stamp(v);
       auto& l = inc[v];
       const auto it = std::find(l.begin(), l.end(), id);
       if(it != l.end()) { *it = l.back(); l.pop_back(); }
@@ -375,6 +399,7 @@ public:
     --n_vertices;
     point[b] = target;
     tensor[b] = Mt;
+    stamp_star(b);
   }
 
   /// Replaces tetrahedra `old_tets` by `new_tets` (same subdomain as the first old one)

@@ -30,6 +30,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
@@ -70,10 +71,9 @@ inline double metric_min_dihedral(const Simplex_points<3>& P0, const Mat<3>& H, 
   const Mat<3> Lt = Eigen::LLT<Mat<3>>(H).matrixU();
   Simplex_points<3> P;
   for(int i = 0; i < 4; ++i) P[i] = Lt * P0[i];
-  if(!rho) return tetrahedron_min_dihedral(P); // the same value, without five acos and the circumcentre
-  std::array<double, 6> d;
-  tetrahedron_angles(P, d, *rho);
-  return *std::min_element(d.begin(), d.end());
+  // the smallest of tetrahedron_angles(), without five acos
+  if(rho) *rho = tetrahedron_radius_edge(P);
+  return tetrahedron_min_dihedral(P);
 }
 
 template <typename MetricField>
@@ -168,6 +168,8 @@ public:
                                        [this, &m, v](const Point& p) { return m_b.project_curve(m.ref[v], p); }, eval, guard);
     }
     if(!u.moved) return 0.;
+    // a boundary move may not take a boundary face beyond the boundary tolerance
+    if(m.kind[v] != TET_INTERIOR && m_tol > 0 && !boundary_faces_within_tolerance(v, u.p)) return 0.;
     // a volume move may not leave a tetrahedron below the volume floor
     for(int t : m.inc[v]) {
       Tet T = m.tet[t];
@@ -186,9 +188,18 @@ public:
   std::size_t number_of_vertices() const { return m_mesh.number_of_vertices(); }
   std::size_t number_of_cells() const { return m_mesh.number_of_tetrahedra(); }
   bool vertex_movable(int v) const { return m_mesh.vertex_alive[v] && m_mesh.kind[v] != TET_CORNER; }
-  void vertex_relaxed(int v, double d) { if(d >= m_to.flip_move_bound) m_moved.push_back(v); }
+  void vertex_relaxed(int v, double d)
+  {
+    if(d >= m_to.flip_move_bound) m_moved.push_back(v);
+    if(d > 0) mark_error_changed(v);
+  }
   const std::vector<int>& vertex_neighbors(int v) { m_mesh.neighbors(v, m_nbrs); return m_nbrs; }
-  void vertex_woken(int) {}
+  void vertex_woken(int v) { mark_error_changed(v); }
+  void mark_error_changed(int v)
+  {
+    if(v >= int(m_error_changed.size())) m_error_changed.resize(m_mesh.point.size(), 1);
+    m_error_changed[v] = 1;
+  }
   /// f(a, b) once per edge: the vertices in order, each with its larger neighbours
   template <typename F> void for_each_edge(F f) const
   {
@@ -210,7 +221,7 @@ public:
     update_tensors();
     flip_pass();
   }
-  std::size_t extra_splits() { return 0; }
+  std::size_t extra_splits() { return error_split_pass(); }
   void after_regularisation() {}
   void before_relaxation(bool topology_changed) { if(topology_changed) flip_pass(); }
   void begin_sweep() { m_moved.clear(); }
@@ -220,7 +231,7 @@ public:
     for(int v : m_moved) for(int t : m_mesh.inc[v]) st.push_back(t);
     return st.empty() ? 0 : flip_pass(ENERGY, st);
   }
-  std::size_t rescan_when_settled() { return 0; }
+  std::size_t rescan_when_settled() { return error_split_pass(); }
   void post_passes();
 
   // ------------------------------------------------------------------ flips
@@ -274,11 +285,18 @@ public:
                          bool check_lengths) const;
   bool try_collapse(int a, int b, const Point& target, Criterion c = ENERGY);
   bool collapse_edge(int a, int b, Criterion c = ENERGY);
+  /// splits of the boundary edges of the faces beyond the boundary tolerance (the error control)
+  std::size_t error_split_pass();
+  double face_deviation(int patch, const Point& p0, const Point& p1, const Point& p2, int* longest = nullptr) const;
 
   // ------------------------------------------------------------------ slivers, Section 3.4 (Tet_optimizer_3/slivers.h)
   std::vector<int> slivers(double bound) const;
-  double star_min_dihedral(int v, const Point& p, const Tensor& Mp, Criterion c = DIHEDRAL) const;
+  /// smallest quality of the star of v moved to p; may stop early once at or below stop_at
+  double star_min_dihedral(int v, const Point& p, const Tensor& Mp, Criterion c = DIHEDRAL,
+                           double stop_at = -std::numeric_limits<double>::infinity()) const;
   bool perturb(int v, Criterion c = DIHEDRAL);
+  double boundary_faces_deviation(int v, const Point& p) const;
+  bool boundary_faces_within_tolerance(int v, const Point& p) const;
   bool remove_boundary_sliver(int t);
   void sliver_pass(double bound, bool with_perturbation = true, int rounds = -1);
   void radius_edge_pass();
@@ -297,10 +315,16 @@ private:
   std::mt19937 m_rng;
   std::vector<int> m_moved, m_nbrs, m_tmp, m_ring, m_ring_tets;
   std::vector<Star_simplex<3>> m_star;
+  mutable std::size_t m_star_worst = 0; // star_min_dihedral: where the last minimum was
   std::vector<Tet> m_new, m_old;
   std::vector<char> m_in_stack;
-  std::unordered_set<std::uint64_t> m_tried_edges;
-  std::unordered_set<Tet_face_key, Tet_face_hash> m_tried_faces;
+  std::vector<char> m_error_changed; // per vertex: moved or re-linked since the last error scan
+  // the flips that failed, with the change stamp of the mesh then (Tet_mesh_3::changed_since):
+  // an edge or face is tried again only once one of its vertices changed, or the criterion did
+  std::unordered_map<std::uint64_t, std::uint64_t> m_tried_edges;
+  std::unordered_map<Tet_face_key, std::uint64_t, Tet_face_hash> m_tried_faces;
+  int m_tried_criterion = -1;
+  double m_tried_floor = 0.;
   Ring_triangulation_dp m_dp;
   Tet_statistics m_tstats;
 };

@@ -35,8 +35,9 @@ bool Tet_optimizer_3<MetricField>::edge_removal_ring(int a, int b, bool& closed)
     if(n != 3) return false;
     const int p0 = m.face_patch(a, b, m_ring[0]), p1 = m.face_patch(a, b, m_ring[2]);
     if(p0 < 0 || p0 != p1) return false;
-    const Point mid = 0.5 * (m.point[m_ring[0]] + m.point[m_ring[2]]);
-    if(m_b.distance(TET_SURFACE, p0, mid) > m_tol) return false;
+    // the two new boundary faces (a, r0, r2) and (b, r0, r2) within the tolerance of the patch
+    for(int x : {a, b})
+      if(face_deviation(p0, m.point[x], m.point[m_ring[0]], m.point[m_ring[2]]) > m_tol) return false;
   }
   return true;
 }
@@ -64,9 +65,11 @@ void Tet_optimizer_3<MetricField>::edge_removal_costs(int a, int b, bool closed,
         if(!(m.volume(t1) > m_floor) || !(m.volume(t2) > m_floor)) continue;
         double q1 = 1., q2 = 1.;
         if(c != ENERGY || guard) {
+          auto fails = [&](double q) { return c == ENERGY ? q < q_min : q <= q_min + 1e-9; };
           q1 = criterion_quality(t1, c);
+          if(fails(q1)) continue;
           q2 = criterion_quality(t2, c);
-          if(c == ENERGY ? std::min(q1, q2) < q_min : std::min(q1, q2) <= q_min + 1e-9) continue;
+          if(fails(q2)) continue;
         }
         dp.cost[i][j][k] = c == ENERGY ? m.energy(t1) + m.energy(t2) : -std::min(q1, q2);
       }
@@ -128,6 +131,7 @@ bool Tet_optimizer_3<MetricField>::try_edge_removal(int a, int b, Criterion c)
     m.boundary_face.erase(Tet_face_key(a, b, m_ring[2]));
     m.boundary_face[Tet_face_key(a, m_ring[0], m_ring[2])] = p;
     m.boundary_face[Tet_face_key(b, m_ring[0], m_ring[2])] = p;
+    for(int v : {a, b, m_ring[0], m_ring[2]}) mark_error_changed(v); // new boundary faces
     ++m_tstats.flips_22;
   } else {
     ++m_tstats.edge_removals;

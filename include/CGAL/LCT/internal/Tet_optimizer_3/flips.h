@@ -90,8 +90,14 @@ std::size_t Tet_optimizer_3<MetricField>::flip_pass(Criterion c, std::vector<int
   std::vector<int> uniq;
   for(int t : stack) if(!m_in_stack[t]) { m_in_stack[t] = 1; uniq.push_back(t); }
   stack.swap(uniq);
-  m_tried_edges.clear();
-  m_tried_faces.clear();
+  // failures are remembered across the passes of one quality criterion (the sliver and
+  // radius-edge passes: no relaxation in between); the energy passes start afresh
+  if(c == ENERGY || m_tried_criterion != int(c) || m_tried_floor != m_to.rho_pass_min_dihedral) {
+    m_tried_edges.clear();
+    m_tried_faces.clear();
+    m_tried_criterion = int(c);
+    m_tried_floor = m_to.rho_pass_min_dihedral;
+  }
   ++m_tstats.flip_passes;
   std::size_t n = 0;
   const std::size_t cap = 50 * (m.number_of_tetrahedra() + 10);
@@ -105,20 +111,25 @@ std::size_t Tet_optimizer_3<MetricField>::flip_pass(Criterion c, std::vector<int
     const Tet T = m.tet[t];
     bool done = false;
     for(int k = 0; k < 4 && !done; ++k) {
-      const Tet_face_key f(T[(k + 1) % 4], T[(k + 2) % 4], T[(k + 3) % 4]);
-      if(m_tried_faces.count(f)) continue;
+      const int a = T[(k + 1) % 4], b = T[(k + 2) % 4], cc = T[(k + 3) % 4];
+      const Tet_face_key f(a, b, cc);
+      const auto it = m_tried_faces.find(f);
+      if(it != m_tried_faces.end() && (c == ENERGY || !m.changed_since({{a, b, cc, a}}, it->second))) continue;
       done = try_flip_23(t, k, c);
-      if(!done) m_tried_faces.insert(f);
+      if(!done) m_tried_faces[f] = ++m.stamp_counter;
     }
     for(int e = 0; e < 6 && !done; ++e) {
-      const std::uint64_t key = tet_edge_key(T[E[e][0]], T[E[e][1]]);
-      if(m_tried_edges.count(key)) continue;
-      done = try_edge_removal(T[E[e][0]], T[E[e][1]], c);
-      if(!done) m_tried_edges.insert(key);
+      const int a = T[E[e][0]], b = T[E[e][1]];
+      const std::uint64_t key = tet_edge_key(a, b);
+      const auto it = m_tried_edges.find(key);
+      if(it != m_tried_edges.end() && (c == ENERGY || !m.changed_since({{a, b, a, b}}, it->second))) continue;
+      done = try_edge_removal(a, b, c);
+      if(!done) m_tried_edges[key] = ++m.stamp_counter;
     }
     if(!done) continue;
     ++n;
     // every edge and face whose neighbourhood changed is an edge or face of a new tetrahedron
+    // (and, across passes, has a vertex stamped since it failed)
     if(m_in_stack.size() < m.tet.size()) m_in_stack.resize(m.tet.size(), 0);
     for(int x : m.last_added) {
       const Tet& X = m.tet[x];

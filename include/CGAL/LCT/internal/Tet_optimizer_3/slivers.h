@@ -35,20 +35,57 @@ std::vector<int> Tet_optimizer_3<MetricField>::slivers(double bound) const
 }
 
 template <typename MetricField>
-double Tet_optimizer_3<MetricField>::star_min_dihedral(int v, const Point& p, const Tensor& Mp, Criterion c) const
+double Tet_optimizer_3<MetricField>::star_min_dihedral(int v, const Point& p, const Tensor& Mp, Criterion c, double stop_at) const
 {
+  // the tetrahedron that was the worst last time first: a rejected trial usually stops there
   double q = 180.;
-  for(int t : m_mesh.inc[v]) {
-    const Tet& T = m_mesh.tet[t];
+  const auto& inc = m_mesh.inc[v];
+  const std::size_t n = inc.size(), first = m_star_worst < n ? m_star_worst : 0;
+  for(std::size_t j = 0; j < n; ++j) {
+    const std::size_t i = j == 0 ? first : (j <= first ? j - 1 : j);
+    const Tet& T = m_mesh.tet[inc[i]];
     Simplex_points<3> P = m_mesh.points(T);
     Tensor H = Tensor::Zero();
-    for(int i = 0; i < 4; ++i) {
-      if(T[i] == v) { P[i] = p; H += Mp; } else H += m_mesh.tensor[T[i]];
+    for(int k = 0; k < 4; ++k) {
+      if(T[k] == v) { P[k] = p; H += Mp; } else H += m_mesh.tensor[T[k]];
     }
-    if(!(signed_volume<3>(P) > m_floor)) return -std::numeric_limits<double>::infinity();
-    q = std::min(q, shape_quality(P, H / 4., c));
+    if(!(signed_volume<3>(P) > m_floor)) { m_star_worst = i; return -std::numeric_limits<double>::infinity(); }
+    const double qt = shape_quality(P, H / 4., c);
+    if(qt < q) { q = qt; m_star_worst = i; }
+    if(q <= stop_at) return q; // the caller rejects anything at or below stop_at
   }
   return q;
+}
+
+/// the largest deviation from their patch (face_deviation) of the boundary faces around v, with v at p
+template <typename MetricField>
+double Tet_optimizer_3<MetricField>::boundary_faces_deviation(int v, const Point& p) const
+{
+  const Tet_mesh_3& m = m_mesh;
+  double d = 0.;
+  for(int t : m.inc[v]) {
+    const Tet& T = m.tet[t];
+    for(int k = 0; k < 4; ++k) {
+      if(T[k] == v) continue; // the face opposite v does not contain it
+      const int a = T[(k + 1) % 4], b = T[(k + 2) % 4], c = T[(k + 3) % 4];
+      const int patch = m.face_patch(a, b, c);
+      if(patch < 0) continue;
+      auto at = [&](int x) -> const Point& { return x == v ? p : m.point[x]; };
+      d = std::max(d, face_deviation(patch, at(a), at(b), at(c)));
+    }
+  }
+  return d;
+}
+
+/// may v move to p? Its boundary faces stay within the boundary tolerance, or at least get no
+/// farther than they are (a face beyond it is the error control's to split). Piecewise-linear
+/// boundaries only, as error_split_pass().
+template <typename MetricField>
+bool Tet_optimizer_3<MetricField>::boundary_faces_within_tolerance(int v, const Point& p) const
+{
+  if(m_b.surface_projector) return true; // as the error control: piecewise-linear boundaries only
+  const double d = boundary_faces_deviation(v, p);
+  return d <= m_tol || d <= boundary_faces_deviation(v, m_mesh.point[v]);
 }
 
 /// random perturbations of v (in its constraint space, projected back), kept when the smallest
@@ -58,6 +95,7 @@ bool Tet_optimizer_3<MetricField>::perturb(int v, Criterion c)
 {
   Tet_mesh_3& m = m_mesh;
   if(m.kind[v] == TET_CORNER) return false;
+  m_star_worst = 0;
   const double q0 = star_min_dihedral(v, m.point[v], m.tensor[v], c);
   double lmin = std::numeric_limits<double>::max();
   m.neighbors(v, m_nbrs);
@@ -71,11 +109,15 @@ bool Tet_optimizer_3<MetricField>::perturb(int v, Criterion c)
     Point d(g(m_rng), g(m_rng), g(m_rng));
     d = r * d.normalized();
     Point p = m.point[v] + d;
-    if(m.kind[v] == TET_SURFACE || m.kind[v] == TET_CURVE) p = m_b.project(m.kind[v], m.ref[v], p);
+    if(m.kind[v] == TET_SURFACE || m.kind[v] == TET_CURVE) {
+      p = m_b.project(m.kind[v], m.ref[v], p);
+      if(!boundary_faces_within_tolerance(v, p)) continue;
+    }
     const Tensor Mp = metric_at(p);
-    const double qn = star_min_dihedral(v, p, Mp, c);
+    const double qn = star_min_dihedral(v, p, Mp, c, q + 1e-9);
     if(qn > q + 1e-9) { m.point[v] = p; m.tensor[v] = Mp; q = qn; improved = true; }
   }
+  if(improved) m.stamp_star(v);
   return improved;
 }
 
@@ -105,10 +147,8 @@ bool Tet_optimizer_3<MetricField>::remove_boundary_sliver(int t)
   for(int k = 0; k < 4; ++k) if(k != bf[0] && k != bf[1]) o[n++] = T[k];
   if(m.edge_curve(o[0], o[1]) >= 0) return false;
   // the new faces (x, y, o_i) must be within the tolerance of the patch
-  for(int i = 0; i < 2; ++i) {
-    const Point ctr = (m.point[x] + m.point[y] + m.point[o[i]]) / 3.;
-    if(m_b.distance(TET_SURFACE, patch, ctr) > m_tol) return false;
-  }
+  for(int i = 0; i < 2; ++i)
+    if(face_deviation(patch, m.point[x], m.point[y], m.point[o[i]]) > m_tol) return false;
   // the faces (x, y, o_i) become boundary faces; the edge (o_0, o_1) leaves the boundary
   m.boundary_face.erase(Tet_face_key(T[(bf[0] + 1) % 4], T[(bf[0] + 2) % 4], T[(bf[0] + 3) % 4]));
   m.boundary_face.erase(Tet_face_key(T[(bf[1] + 1) % 4], T[(bf[1] + 2) % 4], T[(bf[1] + 3) % 4]));
@@ -195,10 +235,12 @@ void Tet_optimizer_3<MetricField>::radius_edge_pass()
       for(int i = 0; i < 6 && !done && m_opt.refine; ++i)
         done = collapse_edge(T[E[order[i].second][0]], T[E[order[i].second][1]], RADIUS_EDGE);
       if(done) { ++changed; continue; }
-      // perturbation of its vertices (lowering the star's largest ratio), for the worst ones
+      // perturbation of its vertices (lowering the star's largest ratio), for the worst ones; the
+      // flips around them wait for the next round's flips of the tetrahedra still above the
+      // bound (a flip pass over each perturbed star took 60% of the pass for no better result)
       if(-b.first <= m_to.rho_perturbation_bound) continue;
       for(int v : T)
-        if(m.vertex_alive[v] && perturb(v, RADIUS_EDGE)) { done = true; flip_pass(RADIUS_EDGE, std::vector<int>(m.inc[v])); }
+        if(m.vertex_alive[v] && perturb(v, RADIUS_EDGE)) done = true;
       if(done) ++changed;
     }
     if(changed == 0) break;

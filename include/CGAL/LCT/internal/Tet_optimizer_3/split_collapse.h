@@ -55,6 +55,58 @@ bool Tet_optimizer_3<MetricField>::split_edge(int a, int b)
   return true;
 }
 
+/// how far the boundary face (p0, p1, p2) is from its patch: the larger distance of its centre
+/// and of its longest edge's midpoint (`longest`: that edge, from p[k] to p[k + 1])
+template <typename MetricField>
+double Tet_optimizer_3<MetricField>::face_deviation(int patch, const Point& p0, const Point& p1, const Point& p2,
+                                                    int* longest) const
+{
+  const Point* p[3] = {&p0, &p1, &p2};
+  int e = 0;
+  double lmax = -1.;
+  for(int k = 0; k < 3; ++k) {
+    const double l = (*p[k] - *p[(k + 1) % 3]).squaredNorm();
+    if(l > lmax) { lmax = l; e = k; }
+  }
+  if(longest) *longest = e;
+  return std::max(m_b.distance(TET_SURFACE, patch, Point((p0 + p1 + p2) / 3.)),
+                  m_b.distance(TET_SURFACE, patch, Point(0.5 * (*p[e] + *p[(e + 1) % 3]))));
+}
+
+/// geometric error control of the boundary (as the surfaces' error control, Section 3.4): every
+/// boundary face whose centre or longest edge's midpoint is farther than the boundary tolerance
+/// from its patch gets that edge split (the midpoint projected onto the patch), farthest first.
+/// Only the faces with a vertex moved or re-linked since the previous scan are measured.
+/// Piecewise-linear boundaries only (not with a MeshDomain_3's projector).
+template <typename MetricField>
+std::size_t Tet_optimizer_3<MetricField>::error_split_pass()
+{
+  Tet_mesh_3& m = m_mesh;
+  // piecewise-linear boundaries only: with a MeshDomain_3 (surface_projector) the boundary keeps
+  // the resolution make_mesh_3 gave it (its facet_distance); refining it there left slivers at
+  // the curves where a sphere meets an interface (test ComplexWithTwoSubdomainsKeepsItsInterface)
+  if(!(m_tol > 0) || !m_opt.refine || m_b.surface_projector) return 0;
+  m_error_changed.resize(m.point.size(), 1);
+  std::vector<std::pair<double, std::pair<int, int>>> cand;
+  for(const auto& f : m.boundary_face) {
+    const int* v = f.first.v;
+    if(!m_error_changed[v[0]] && !m_error_changed[v[1]] && !m_error_changed[v[2]]) continue;
+    int e;
+    const double d = face_deviation(f.second, m.point[v[0]], m.point[v[1]], m.point[v[2]], &e);
+    const int a = v[e], b = v[(e + 1) % 3];
+    if(d > m_tol) cand.push_back({-d, {std::min(a, b), std::max(a, b)}});
+  }
+  std::fill(m_error_changed.begin(), m_error_changed.end(), 0);
+  std::sort(cand.begin(), cand.end());
+  std::size_t n = 0;
+  for(const auto& c : cand) {
+    if(time_is_up()) break;
+    if(split_edge(c.second.first, c.second.second)) ++n;
+  }
+  m_stats.splits += n;
+  return n;
+}
+
 /// may vertex r be removed by collapsing it into k along edge (r, k)?
 template <typename MetricField>
 bool Tet_optimizer_3<MetricField>::collapse_allowed(int r, int k) const
@@ -98,9 +150,9 @@ bool Tet_optimizer_3<MetricField>::collapsed_star_ok(int v, int other, const Poi
         if(!f.has(v)) continue;
         const int p = m.face_patch(f.v[0], f.v[1], f.v[2]);
         if(p < 0) continue;
-        Point ctr = Point::Zero();
-        for(int i = 0; i < 3; ++i) ctr += f.v[i] == v ? target : m.point[f.v[i]];
-        if(m_b.distance(TET_SURFACE, p, Point(ctr / 3.)) > m_tol) return false;
+        Point q[3];
+        for(int i = 0; i < 3; ++i) q[i] = f.v[i] == v ? target : m.point[f.v[i]];
+        if(face_deviation(p, q[0], q[1], q[2]) > m_tol) return false;
       }
   }
   return true;
