@@ -287,7 +287,7 @@ public:
   bool collapse_edge(int a, int b, Criterion c = ENERGY);
   /// splits of the boundary edges of the faces beyond the boundary tolerance (the error control)
   std::size_t error_split_pass();
-  double face_deviation(int patch, const Point& p0, const Point& p1, const Point& p2, int* longest = nullptr) const;
+  double face_deviation(int patch, const Point& p0, const Point& p1, const Point& p2, int* edge = nullptr) const;
 
   // ------------------------------------------------------------------ slivers, Section 3.4 (Tet_optimizer_3/slivers.h)
   std::vector<int> slivers(double bound) const;
@@ -334,6 +334,15 @@ private:
 template <typename MetricField>
 void Tet_optimizer_3<MetricField>::post_passes()
 {
+  // the error control once more until every boundary face is within the tolerance (the outer
+  // loop may have stopped refining with faces beyond it: the splits that made them); the
+  // post-passes keep them within it
+  for(int round = 0; round < 8 && !time_is_up() && error_split_pass() > 0; ++round) {
+    std::vector<int> st;
+    for(int v = 0; v < int(m_error_changed.size()); ++v)
+      if(m_error_changed[v] && m_mesh.vertex_alive[v]) for(int t : m_mesh.inc[v]) st.push_back(t);
+    if(!st.empty()) flip_pass(ENERGY, st);
+  }
   m_tstats.slivers_before = slivers(m_to.sliver_bound).size();
   const double t_post = m_timer.time();
   if(m_to.sliver_pass && !time_is_up()) {

@@ -55,27 +55,34 @@ bool Tet_optimizer_3<MetricField>::split_edge(int a, int b)
   return true;
 }
 
-/// how far the boundary face (p0, p1, p2) is from its patch: the larger distance of its centre
-/// and of its longest edge's midpoint (`longest`: that edge, from p[k] to p[k + 1])
+/// how far the boundary face (p0, p1, p2) is from its patch: the largest distance of its centre
+/// and its three edge midpoints (the patch is piecewise linear: a short edge across one of its
+/// creases can sag more than the longest). `edge`: the edge to split, from p[k] to p[k + 1]: the
+/// one with the farthest midpoint, or the longest when the centre is the farthest
 template <typename MetricField>
 double Tet_optimizer_3<MetricField>::face_deviation(int patch, const Point& p0, const Point& p1, const Point& p2,
-                                                    int* longest) const
+                                                    int* edge) const
 {
   const Point* p[3] = {&p0, &p1, &p2};
-  int e = 0;
-  double lmax = -1.;
+  int longest = 0, farthest = 0;
+  double lmax = -1., dmax = -1.;
   for(int k = 0; k < 3; ++k) {
-    const double l = (*p[k] - *p[(k + 1) % 3]).squaredNorm();
-    if(l > lmax) { lmax = l; e = k; }
+    const Point& x = *p[k];
+    const Point& y = *p[(k + 1) % 3];
+    const double l = (x - y).squaredNorm();
+    if(l > lmax) { lmax = l; longest = k; }
+    const double d = m_b.distance(TET_SURFACE, patch, Point(0.5 * (x + y)));
+    if(d > dmax) { dmax = d; farthest = k; }
   }
-  if(longest) *longest = e;
-  return std::max(m_b.distance(TET_SURFACE, patch, Point((p0 + p1 + p2) / 3.)),
-                  m_b.distance(TET_SURFACE, patch, Point(0.5 * (*p[e] + *p[(e + 1) % 3]))));
+  const double dc = m_b.distance(TET_SURFACE, patch, Point((p0 + p1 + p2) / 3.));
+  if(edge) *edge = dmax >= dc ? farthest : longest;
+  return std::max(dmax, dc);
 }
 
 /// geometric error control of the boundary (as the surfaces' error control, Section 3.4): every
-/// boundary face whose centre or longest edge's midpoint is farther than the boundary tolerance
-/// from its patch gets that edge split (the midpoint projected onto the patch), farthest first.
+/// boundary face whose centre or an edge's midpoint is farther than the boundary tolerance
+/// from its patch gets an edge split (face_deviation's; the midpoint projected onto the patch),
+/// farthest first.
 /// Only the faces with a vertex moved or re-linked since the previous scan are measured.
 /// Piecewise-linear boundaries only (not with a MeshDomain_3's projector).
 template <typename MetricField>
