@@ -31,7 +31,6 @@
 #include <limits>
 #include <random>
 #include <unordered_map>
-#include <unordered_set>
 #include <vector>
 
 namespace CGAL {
@@ -334,9 +333,9 @@ private:
 template <typename MetricField>
 void Tet_optimizer_3<MetricField>::post_passes()
 {
-  // the error control once more until every boundary face is within the tolerance (the outer
-  // loop may have stopped refining with faces beyond it: the splits that made them); the
-  // post-passes keep them within it
+  // the error control once more, until it splits nothing (the outer loop may have stopped
+  // refining with faces beyond the tolerance); a face whose splits are refused stays beyond it
+  // (see the manual); the post-passes take no face beyond it
   for(int round = 0; round < 8 && !time_is_up() && error_split_pass() > 0; ++round) {
     std::vector<int> st;
     for(int v = 0; v < int(m_error_changed.size()); ++v)
