@@ -23,7 +23,14 @@
   X(feature_angle_t,      feature_angle,      feature_angle)                             \
   X(geometric_tolerance_t, geometric_tolerance, geometric_tolerance)                     \
   X(reference_mesh_t,     reference_mesh,     reference_mesh)                            \
-  X(sliver_bound_t,       sliver_bound,       sliver_bound)
+  X(sliver_bound_t,       sliver_bound,       sliver_bound)                              \
+  X(target_complexity_t,  target_complexity,  target_complexity)                         \
+  X(interpolation_error_t, interpolation_error, interpolation_error)                     \
+  X(norm_exponent_t,      norm_exponent,      norm_exponent)                             \
+  X(minimum_size_t,       minimum_size,       minimum_size)                              \
+  X(maximum_size_t,       maximum_size,       maximum_size)                              \
+  X(maximum_anisotropy_t, maximum_anisotropy, maximum_anisotropy)                        \
+  X(gradation_t,          gradation,          gradation)
 #if CGAL_VERSION_NR < CGAL_VERSION_NUMBER(6,0,0)   // CGAL 6 defines these, same tag names
 #  define CGAL_LCT_MESH_3_NP(X) X(convergence_ratio_t, convergence_ratio, convergence) \
      X(vertex_freeze_bound_t, vertex_freeze_bound, freeze_bound) X(freeze_t, freeze, do_freeze)

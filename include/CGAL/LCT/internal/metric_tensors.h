@@ -92,6 +92,26 @@ Eigen::Matrix<double, D, D> normalise_hessian_metric(const Eigen::Matrix<double,
   return std::pow(det, -1. / (2. * p + D)) * M;
 }
 
+/// log M of an SPD tensor (through its eigen-decomposition)
+template <int D>
+Eigen::Matrix<double, D, D> spd_logarithm(const Eigen::Matrix<double, D, D>& M)
+{
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, D, D>> es(Eigen::Matrix<double, D, D>(0.5 * (M + M.transpose())));
+  const Eigen::Matrix<double, D, 1> l = es.eigenvalues().array().log().matrix();
+  const Eigen::Matrix<double, D, D> R = es.eigenvectors() * l.asDiagonal() * es.eigenvectors().transpose();
+  return 0.5 * (R + R.transpose());
+}
+
+/// exp L of a symmetric matrix
+template <int D>
+Eigen::Matrix<double, D, D> spd_exponential(const Eigen::Matrix<double, D, D>& L)
+{
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, D, D>> es(Eigen::Matrix<double, D, D>(0.5 * (L + L.transpose())));
+  const Eigen::Matrix<double, D, 1> l = es.eigenvalues().array().exp().matrix();
+  const Eigen::Matrix<double, D, D> R = es.eigenvectors() * l.asDiagonal() * es.eigenvectors().transpose();
+  return 0.5 * (R + R.transpose());
+}
+
 } // namespace internal
 } // namespace LCT
 } // namespace CGAL
