@@ -6,7 +6,7 @@ add_executable(test_lct ${LCT_TEST_SOURCES})
 target_link_libraries(test_lct PRIVATE CGAL::LCT_volume GTest::gtest_main)
 target_compile_definitions(test_lct PRIVATE LCT_DATA_DIR="${LCT_DATA_DIR}"
                                      LCT_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
-add_dependencies(test_lct lct_mesh_2 lct_remesh_surface lct_mesh_3)
+add_dependencies(test_lct lct_mesh_2 lct_remesh_surface lct_mesh_3 lct_adapt)
 # test_gmsh.cpp: the round trip through the gmsh program when it is installed (Debian: gmsh)
 find_program(GMSH_EXECUTABLE gmsh)
 if(GMSH_EXECUTABLE)

@@ -4,6 +4,7 @@
 // defines it.
 #include <CGAL/LCT/Hessian_recovery.h>
 #include <CGAL/LCT/Metric_operations.h>
+#include <CGAL/LCT/IO/Medit.h>
 
 #include "test_meshes.h"
 
@@ -11,6 +12,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <set>
+#include <string>
+#include <sys/wait.h>
 #include <random>
 #include <vector>
 
@@ -48,7 +54,7 @@ void square_mesh(int n, double jitter, unsigned seed, std::vector<P2>& p, std::v
 }
 
 /// the unit cube, n^3 cells, interior vertices jittered, each cell cut into the 6 tetrahedra
-/// around its main diagonal (conforming)
+/// around its main diagonal (conforming), positively oriented
 void cube_mesh(int n, double jitter, unsigned seed, std::vector<P3>& p, std::vector<std::array<int, 4>>& t)
 {
   std::mt19937 g(seed);
@@ -72,6 +78,7 @@ void cube_mesh(int n, double jitter, unsigned seed, std::vector<P3>& p, std::vec
           std::array<int, 4> s;
           s[0] = id(c[0], c[1], c[2]);
           for(int m = 0; m < 3; ++m) { ++c[pr[m]]; s[m + 1] = id(c[0], c[1], c[2]); }
+          if((p[s[1]] - p[s[0]]).cross(p[s[2]] - p[s[0]]).dot(p[s[3]] - p[s[0]]) < 0) std::swap(s[2], s[3]);
           t.push_back(s);
         }
 }
@@ -500,5 +507,153 @@ TEST(Metric_Operations, IntersectedFieldsScaledBackToTheComplexity)
   EXPECT_GT(a(0, 0), 10 * a(1, 1));
   EXPECT_GT(b(1, 1), 10 * b(0, 0));
 }
+
+// ---------------------------------------------------------------------------------- lct_adapt
+
+#ifdef LCT_BIN_DIR
+int run_adapt(const std::string& args)
+{
+  const std::string cmd = std::string(LCT_BIN_DIR) + "/lct_adapt --quiet " + args + " > /dev/null 2>&1";
+  const int st = std::system(cmd.c_str());
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+void write_scalar_sol(const std::string& file, int dim, const std::vector<double>& u)
+{
+  CGAL::LCT::IO::Medit_sol s;
+  s.dimension = dim;
+  s.types = {1};
+  s.n_vertices = u.size();
+  s.values = u;
+  CGAL::LCT::IO::write_medit_sol(file, s);
+}
+
+TEST(Metric_LctAdapt, TwoDimensionalStepKeepsReferencesAndFollowsTheFront)
+{
+  const std::string dir = ::testing::TempDir();
+  const int n = 16;
+  std::vector<P2> p; std::vector<std::array<int, 3>> t;
+  square_mesh(n, 0.25, 101, p, t);
+  for(int j = 0; j <= n; ++j) p[j * (n + 1) + n / 2][0] = 0.5; // a straight interface at x = 0.5
+  CGAL::LCT::IO::Medit_mesh m;
+  m.dimension = 2;
+  for(const auto& x : p) { m.vertices.push_back({{x[0], x[1], 0.}}); m.vertex_refs.push_back(0); }
+  m.triangles = t;
+  for(const auto& tr : t) m.triangle_refs.push_back((p[tr[0]] + p[tr[1]] + p[tr[2]])[0] / 3 < 0.5 ? 1 : 2);
+  auto ref_of = [](const P2& a, const P2& b) {
+    if(a[1] == 0 && b[1] == 0) return 1;
+    if(a[0] == 1 && b[0] == 1) return 2;
+    if(a[1] == 1 && b[1] == 1) return 3;
+    if(a[0] == 0 && b[0] == 0) return 4;
+    if(a[0] == 0.5 && b[0] == 0.5) return 5;
+    return 0;
+  };
+  for(const auto& e : CGAL::LCT::internal::simplex_edges<3>(t)) {
+    const int r = ref_of(p[e[0]], p[e[1]]);
+    if(r) { m.edges.push_back(e); m.edge_refs.push_back(r); }
+  }
+  auto u = [](const P2& x) { return std::tanh(10 * (x[0] + x[1] - 0.8)); };
+  std::vector<double> uv;
+  for(const auto& x : p) uv.push_back(u(x));
+  CGAL::LCT::IO::write_medit_mesh(dir + "adapt_in.mesh", m);
+  write_scalar_sol(dir + "adapt_u.sol", 2, uv);
+  ASSERT_EQ(run_adapt("--mesh " + dir + "adapt_in.mesh --field " + dir + "adapt_u.sol --complexity 400 --gradation 2 -o " +
+                      dir + "adapt_out.mesh --field-out " + dir + "adapt_uo.sol --metric-out " + dir + "adapt_m.sol"), 0);
+  const auto o = CGAL::LCT::IO::read_medit_mesh(dir + "adapt_out.mesh");
+  std::vector<P2> q;
+  for(const auto& v : o.vertices) q.emplace_back(v[0], v[1]);
+  EXPECT_GT(q.size(), 250u);
+  EXPECT_LT(q.size(), 1200u);
+  // every edge keeps the reference of the side or interface it lies on, and all of them are there
+  std::set<int> seen;
+  ASSERT_EQ(o.edges.size(), o.edge_refs.size());
+  for(std::size_t e = 0; e < o.edges.size(); ++e) {
+    EXPECT_EQ(ref_of(q[o.edges[e][0]], q[o.edges[e][1]]), o.edge_refs[e]) << "edge " << e;
+    seen.insert(o.edge_refs[e]);
+  }
+  EXPECT_EQ(seen, (std::set<int>{1, 2, 3, 4, 5}));
+  // the subdomains: each triangle on its side of the interface
+  ASSERT_EQ(o.triangles.size(), o.triangle_refs.size());
+  for(std::size_t k = 0; k < o.triangles.size(); ++k) {
+    const auto& tr = o.triangles[k];
+    EXPECT_EQ((q[tr[0]] + q[tr[1]] + q[tr[2]])[0] / 3 < 0.5 ? 1 : 2, o.triangle_refs[k]) << "triangle " << k;
+  }
+  // the corners and the interface's end points are kept
+  for(const P2& c : {P2(0, 0), P2(1, 0), P2(1, 1), P2(0, 1), P2(0.5, 0), P2(0.5, 1)}) {
+    bool found = false;
+    for(const auto& x : q) found = found || (x - c).norm() == 0;
+    EXPECT_TRUE(found) << c.transpose();
+  }
+  // the field on the new mesh, and denser along the front than away from it
+  const auto so = CGAL::LCT::IO::read_medit_sol(dir + "adapt_uo.sol");
+  ASSERT_EQ(so.n_vertices, q.size());
+  double near = 0, far = 0;
+  for(std::size_t v = 0; v < q.size(); ++v) {
+    EXPECT_NEAR(so.values[v], u(q[v]), 0.15) << "vertex " << v;
+    const double d = std::abs(q[v][0] + q[v][1] - 0.8) / std::sqrt(2.);
+    (d < 0.1 ? near : far) += 1;
+  }
+  EXPECT_GT(near / 0.2, 3 * far / 0.8); // the band of width 0.2 around the front covers about 0.2 of the area
+  EXPECT_EQ(CGAL::LCT::IO::read_medit_sol(dir + "adapt_m.sol").n_vertices, p.size());
+  // bad input: a field with the wrong number of values, a missing option, a bad number
+  write_scalar_sol(dir + "adapt_bad.sol", 2, std::vector<double>(7, 1.));
+  EXPECT_EQ(run_adapt("--mesh " + dir + "adapt_in.mesh --field " + dir + "adapt_bad.sol --complexity 400 -o " + dir + "x.mesh"), 2);
+  EXPECT_EQ(run_adapt("--mesh " + dir + "adapt_in.mesh --field " + dir + "adapt_u.sol -o " + dir + "x.mesh"), 2);
+  EXPECT_EQ(run_adapt("--mesh " + dir + "adapt_in.mesh --field " + dir + "adapt_u.sol --complexity -3 -o " + dir + "x.mesh"), 2);
+  EXPECT_EQ(run_adapt("--mesh " + dir + "adapt_in.mesh --field " + dir + "adapt_u.sol --complexity 400 --gradation 1 -o " + dir + "x.mesh"), 2);
+  EXPECT_EQ(run_adapt("--mesh " + dir + "missing.mesh --field " + dir + "adapt_u.sol --complexity 400 -o " + dir + "x.mesh"), 2);
+}
+
+TEST(Metric_LctAdapt, VolumeStepKeepsTheBoundaryReferences)
+{
+  const std::string dir = ::testing::TempDir();
+  std::vector<P3> p; std::vector<std::array<int, 4>> t;
+  cube_mesh(4, 0.15, 111, p, t);
+  CGAL::LCT::IO::Medit_mesh m;
+  m.dimension = 3;
+  for(const auto& x : p) { m.vertices.push_back({{x[0], x[1], x[2]}}); m.vertex_refs.push_back(0); }
+  m.tetrahedra = t;
+  m.tetrahedron_refs.assign(t.size(), 3);
+  auto face_ref = [](const P3& c) { // the cube's faces: 1 + 2 axis + (upper side)
+    for(int k = 0; k < 3; ++k) {
+      if(std::abs(c[k]) < 1e-12) return 1 + 2 * k;
+      if(std::abs(c[k] - 1) < 1e-12) return 2 + 2 * k;
+    }
+    return 0;
+  };
+  std::map<std::array<int, 3>, int> cnt;
+  for(const auto& tt : t)
+    for(int s = 0; s < 4; ++s) {
+      std::array<int, 3> f; int k = 0;
+      for(int j = 0; j < 4; ++j) if(j != s) f[k++] = tt[j];
+      std::sort(f.begin(), f.end());
+      ++cnt[f];
+    }
+  for(const auto& kv : cnt)
+    if(kv.second == 1) {
+      m.triangles.push_back(kv.first);
+      m.triangle_refs.push_back(face_ref((p[kv.first[0]] + p[kv.first[1]] + p[kv.first[2]]) / 3));
+    }
+  std::vector<double> uv;
+  for(const auto& x : p) uv.push_back(std::tanh(8 * (x[2] - 0.4)));
+  CGAL::LCT::IO::write_medit_mesh(dir + "adapt3_in.mesh", m);
+  write_scalar_sol(dir + "adapt3_u.sol", 3, uv);
+  ASSERT_EQ(run_adapt("--mesh " + dir + "adapt3_in.mesh --field " + dir + "adapt3_u.sol --complexity 150 --max-anisotropy 10 -o " +
+                      dir + "adapt3_out.mesh"), 0);
+  const auto o = CGAL::LCT::IO::read_medit_mesh(dir + "adapt3_out.mesh");
+  EXPECT_GT(o.vertices.size(), 60u);
+  ASSERT_EQ(o.triangles.size(), o.triangle_refs.size());
+  ASSERT_FALSE(o.triangles.empty());
+  std::set<int> seen;
+  for(std::size_t f = 0; f < o.triangles.size(); ++f) {
+    P3 c = P3::Zero();
+    for(int k = 0; k < 3; ++k) c += P3(o.vertices[o.triangles[f][k]][0], o.vertices[o.triangles[f][k]][1], o.vertices[o.triangles[f][k]][2]) / 3;
+    EXPECT_EQ(face_ref(c), o.triangle_refs[f]) << "face " << f;
+    seen.insert(o.triangle_refs[f]);
+  }
+  EXPECT_EQ(seen.size(), 6u);
+  for(int r : o.tetrahedron_refs) EXPECT_EQ(r, 3);
+}
+#endif
 
 } // namespace

@@ -1,0 +1,503 @@
+// lct_adapt: one step of the adaptive loop. Reads a mesh (2D triangles or 3D tetrahedra) and
+// one or more P1 fields on it, recovers their Hessians, builds the metric (L^p at a target
+// complexity, or L^inf for an error tolerance; size, anisotropy and gradation bounds; several
+// fields intersected), remeshes the same domain with LCT (boundary, interfaces, corners and
+// references kept), and writes the new mesh, and if asked the metric and the fields on it.
+//
+//   lct_adapt --mesh m.mesh --field u.sol --complexity 2000 -o new.mesh --field-out u_new.sol
+#include <CGAL/lct_optimize_mesh_2.h>
+#include <CGAL/lct_optimize_mesh_3.h>
+#include <CGAL/LCT/Hessian_recovery.h>
+#include <CGAL/LCT/Metric_operations.h>
+#include <CGAL/LCT/Interpolated_metric_field.h>
+#include <CGAL/LCT/Quality_report_2.h>
+#include <CGAL/LCT/Quality_report_3.h>
+#include <CGAL/LCT/IO/Medit.h>
+#include <CGAL/LCT/IO/Gmsh.h>
+#include <CGAL/LCT/version.h>
+#include <CGAL/version.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace lct = CGAL::LCT::parameters;
+using CGAL::LCT::Invalid_input_error;
+
+static void usage(std::ostream& os)
+{
+  os << "usage: lct_adapt --mesh M.mesh --field U.sol [--field V.sol ...] (--complexity N | --vertices N | --error E)\n"
+        "                 -o OUT.mesh [options]\n"
+        "  --mesh M.mesh           the mesh the fields live on: 2D Triangles (Edges = boundary and interfaces, with\n"
+        "                          their references) or 3D Tetrahedra (Triangles = boundary faces with references);\n"
+        "                          Medit .mesh or Gmsh .msh\n"
+        "  --field U.sol           Medit .sol, SolAtVertices with scalar fields (type 1; each one is a field), as\n"
+        "                          written by FreeFem++'s savesol or MMG; several fields: their metrics are intersected\n"
+        "  --complexity N          target complexity of the metric (integral of sqrt det M; about 1.15 N vertices in\n"
+        "                          2D, 1.6 N in 3D)\n"
+        "  --vertices N            aim at N vertices (the mesher scales the metric to hit it)\n"
+        "  --error E               L^inf interpolation error tolerance (M = c_d/E |H|) instead of a complexity\n"
+        "  --norm P                L^p norm of the interpolation error the metric is optimal for (default 2)\n"
+        "  --hmin H  --hmax H      size bounds (default: none, the bounding-box diagonal)\n"
+        "  --max-anisotropy A      largest ratio of the sizes along the principal directions (default: none)\n"
+        "  --gradation G           metric-space gradation ratio (as MMG's -hgrad; default: none)\n"
+        "  --time-limit S          seconds for the remeshing\n"
+        "  -o OUT.mesh             the new mesh (Medit .mesh or Gmsh .msh)\n"
+        "  --metric-out F.sol      the metric on the input mesh (SolAtVertices, symmetric tensors)\n"
+        "  --field-out F.sol       the fields interpolated linearly on the new mesh's vertices\n"
+        "  --quiet                 no progress output;   --version   print the version and exit\n";
+}
+
+static double parse_double(const std::string& s, const std::string& opt)
+{
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if(end == s.c_str() || *end != '\0' || !std::isfinite(v)) throw Invalid_input_error(opt + ": '" + s + "' is not a number");
+  return v;
+}
+
+struct Options
+{
+  std::string mesh, out, metric_out, field_out;
+  std::vector<std::string> fields;
+  double complexity = 0, error = 0, norm = 2, hmin = 0, hmax = 0, anisotropy = 0, gradation = 0, time_limit = 0;
+  std::size_t vertices = 0;
+  bool quiet = false;
+};
+
+struct Progress
+{
+  bool quiet = false;
+  void after_iteration(const CGAL::LCT::Iteration_info& i) const
+  {
+    if(quiet) return;
+    std::cerr << "  iteration " << i.iteration << ": " << i.vertices << " vertices, +" << i.splits << " splits, -"
+              << i.collapses << " collapses, " << i.flips << " flips, " << i.moves << " moves, " << i.seconds << " s\n";
+  }
+};
+
+/// the scalar fields of the .sol files, each one value per vertex
+static std::vector<std::vector<double>> read_fields(const Options& o, int dim, std::size_t nv)
+{
+  std::vector<std::vector<double>> fields;
+  for(const auto& f : o.fields) {
+    const CGAL::LCT::IO::Medit_sol s = CGAL::LCT::IO::read_medit_sol(f);
+    if(s.dimension != dim)
+      throw CGAL::LCT::File_format_error(f, 0, "solution of dimension " + std::to_string(s.dimension) + " for a " +
+                                                  std::to_string(dim) + "D mesh");
+    if(s.n_vertices != nv)
+      throw CGAL::LCT::File_format_error(f, 0, std::to_string(s.n_vertices) + " values for the " + std::to_string(nv) +
+                                                  " vertices of " + o.mesh);
+    const int w = s.components_per_vertex();
+    int col = 0;
+    for(int t : s.types) {
+      if(t == 1) {
+        std::vector<double> u(nv);
+        for(std::size_t v = 0; v < nv; ++v) u[v] = s.values[v * w + col];
+        fields.push_back(u);
+      }
+      col += t == 1 ? 1 : t == 2 ? dim : dim * (dim + 1) / 2;
+    }
+  }
+  if(fields.empty()) throw Invalid_input_error("no scalar field (type 1) in the --field files");
+  return fields;
+}
+
+/// the metric at the input vertices: one per field, intersected, scaled back to the complexity
+template <int D>
+std::vector<Eigen::Matrix<double, D, D>> build_metric(const Options& o, const std::vector<Eigen::Matrix<double, D, 1>>& p,
+                                                      const std::vector<std::array<int, D + 1>>& s,
+                                                      const std::vector<std::vector<double>>& fields)
+{
+  typedef Eigen::Matrix<double, D, D> Mat;
+  // the complexity asked of each field's metric (for --vertices, the mesher rescales afterwards)
+  const double N = o.complexity > 0 ? o.complexity : o.vertices / (D == 2 ? 1.15 : 1.6);
+  const double inf = std::numeric_limits<double>::infinity();
+  Eigen::Matrix<double, D, 1> lo = p[0], hi = p[0];
+  for(const auto& x : p) { lo = lo.cwiseMin(x); hi = hi.cwiseMax(x); }
+  const double hmax = o.hmax > 0 ? o.hmax : (hi - lo).norm();
+  const double aniso = o.anisotropy > 0 ? o.anisotropy : inf;
+  const auto base = lct::minimum_size(o.hmin).maximum_size(hmax).maximum_anisotropy(aniso).norm_exponent(o.norm);
+  std::vector<Mat> M;
+  for(std::size_t f = 0; f < fields.size(); ++f) {
+    const std::vector<Mat> H = CGAL::LCT::recover_hessians<D>(p, s, fields[f]);
+    std::vector<Mat> Mf;
+    // the gradation comes last, on the intersection
+    if(o.error > 0) Mf = CGAL::LCT::hessian_metrics<D>(p, s, H, base.interpolation_error(o.error));
+    else Mf = CGAL::LCT::hessian_metrics<D>(p, s, H, base.target_complexity(N));
+    if(M.empty()) M = Mf;
+    else
+      for(std::size_t v = 0; v < M.size(); ++v) M[v] = CGAL::LCT::intersect_metrics<D>(M[v], Mf[v]);
+  }
+  if(o.error > 0) {
+    if(o.gradation > 1) CGAL::LCT::grade_metrics<D, D + 1>(p, s, M, o.gradation);
+    for(auto& m : M) m = CGAL::LCT::bound_metric<D>(m, o.hmin, hmax, aniso);
+    return M;
+  }
+  if(fields.size() == 1 && !(o.gradation > 1)) return M;
+  if(o.gradation > 1)
+    return CGAL::LCT::scale_metrics_to_complexity<D>(
+      p, s, M, lct::target_complexity(N).minimum_size(o.hmin).maximum_size(hmax).maximum_anisotropy(aniso).gradation(o.gradation));
+  return CGAL::LCT::scale_metrics_to_complexity<D>(
+    p, s, M, lct::target_complexity(N).minimum_size(o.hmin).maximum_size(hmax).maximum_anisotropy(aniso));
+}
+
+/// for each query point, the index of the closest of the given facets (segments in 2D,
+/// triangles in 3D), through a uniform grid over the facets' boxes
+template <int D>
+std::vector<int> closest_facets(const std::vector<Eigen::Matrix<double, D, 1>>& p, const std::vector<std::array<int, D>>& facets,
+                                const std::vector<Eigen::Matrix<double, D, 1>>& queries)
+{
+  typedef Eigen::Matrix<double, D, 1> P;
+  std::vector<int> r(queries.size(), -1);
+  if(facets.empty()) return r;
+  // facets of dimension D-1 in R^D: the closest point by the simplex locator's face routine would
+  // need D+1 vertices; a direct projection is short enough here
+  auto dist2 = [&](const P& x, const std::array<int, D>& f) {
+    if constexpr(D == 2) {
+      const P a = p[f[0]], b = p[f[1]];
+      const double t = std::max(0., std::min(1., (x - a).dot(b - a) / std::max(1e-300, (b - a).squaredNorm())));
+      return (a + t * (b - a) - x).squaredNorm();
+    } else {
+      const P a = p[f[0]], b = p[f[1]], c = p[f[2]];
+      Eigen::Matrix<double, 3, 2> E;
+      E.col(0) = b - a; E.col(1) = c - a;
+      const Eigen::Vector2d l = (E.transpose() * E).ldlt().solve(E.transpose() * (x - a));
+      if(l[0] >= 0 && l[1] >= 0 && l[0] + l[1] <= 1) return (a + E * l - x).squaredNorm();
+      double best = std::numeric_limits<double>::max();
+      const P v[3] = {a, b, c};
+      for(int k = 0; k < 3; ++k) {
+        const P s = v[k], e = v[(k + 1) % 3];
+        const double t = std::max(0., std::min(1., (x - s).dot(e - s) / std::max(1e-300, (e - s).squaredNorm())));
+        best = std::min(best, (s + t * (e - s) - x).squaredNorm());
+      }
+      return best;
+    }
+  };
+  P lo = p[facets[0][0]], hi = lo;
+  for(const auto& f : facets) for(int k = 0; k < D; ++k) { lo = lo.cwiseMin(p[f[k]]); hi = hi.cwiseMax(p[f[k]]); }
+  const P ext = (hi - lo).cwiseMax(P::Constant(1e-12 * std::max(1., (hi - lo).norm())));
+  const double side = std::pow(ext.prod() / double(facets.size()), 1. / D) * 2;
+  std::array<int, D> n;
+  for(int k = 0; k < D; ++k) n[k] = std::max(1, std::min(1024, int(ext[k] / std::max(side, 1e-300))));
+  auto cell = [&](const P& x, int k) { return std::max(0, std::min(n[k] - 1, int((x[k] - lo[k]) / ext[k] * n[k]))); };
+  auto index = [&](const std::array<int, D>& c) { int i = 0; for(int k = D - 1; k >= 0; --k) i = i * n[k] + c[k]; return i; };
+  int total = 1;
+  for(int k = 0; k < D; ++k) total *= n[k];
+  std::vector<std::vector<int>> grid(total);
+  for(int f = 0; f < int(facets.size()); ++f) {
+    P a = p[facets[f][0]], b = a;
+    for(int k = 1; k < D; ++k) { a = a.cwiseMin(p[facets[f][k]]); b = b.cwiseMax(p[facets[f][k]]); }
+    std::array<int, D> c0, c1, c;
+    for(int k = 0; k < D; ++k) { c0[k] = cell(a, k); c1[k] = cell(b, k); }
+    c = c0;
+    while(true) {
+      grid[index(c)].push_back(f);
+      int k = 0;
+      while(k < D && c[k] == c1[k]) { c[k] = c0[k]; ++k; }
+      if(k == D) break;
+      ++c[k];
+    }
+  }
+  for(std::size_t q = 0; q < queries.size(); ++q) {
+    std::array<int, D> c;
+    for(int k = 0; k < D; ++k) c[k] = cell(queries[q], k);
+    double best = std::numeric_limits<double>::max();
+    const int rmax = *std::max_element(n.begin(), n.end());
+    for(int rad = 0; rad <= rmax; ++rad) {
+      // the facets in the shell of Chebyshev radius rad
+      std::array<int, D> c0, c1, d;
+      for(int k = 0; k < D; ++k) { c0[k] = std::max(0, c[k] - rad); c1[k] = std::min(n[k] - 1, c[k] + rad); }
+      d = c0;
+      while(true) {
+        int cheb = 0;
+        for(int k = 0; k < D; ++k) cheb = std::max(cheb, std::abs(d[k] - c[k]));
+        if(cheb == rad)
+          for(int f : grid[index(d)]) {
+            const double e = dist2(queries[q], facets[f]);
+            if(e < best) { best = e; r[q] = f; }
+          }
+        int k = 0;
+        while(k < D && d[k] == c1[k]) { d[k] = c0[k]; ++k; }
+        if(k == D) break;
+        ++d[k];
+      }
+      // every facet beyond this shell is at least rad cells away
+      double cellmin = std::numeric_limits<double>::max();
+      for(int k = 0; k < D; ++k) cellmin = std::min(cellmin, ext[k] / n[k]);
+      if(r[q] >= 0 && rad * cellmin > std::sqrt(best)) break;
+    }
+  }
+  return r;
+}
+
+template <int D>
+std::vector<Eigen::Matrix<double, D, 1>> points_of(const CGAL::LCT::IO::Medit_mesh& m)
+{
+  std::vector<Eigen::Matrix<double, D, 1>> p;
+  for(const auto& v : m.vertices) {
+    Eigen::Matrix<double, D, 1> x;
+    for(int k = 0; k < D; ++k) x[k] = v[k];
+    p.push_back(x);
+  }
+  return p;
+}
+
+/// the references of the new mesh's elements: each one takes that of the input element
+/// containing its centroid
+template <int D>
+std::vector<int> element_refs(const std::vector<Eigen::Matrix<double, D, 1>>& p0, const std::vector<std::array<int, D + 1>>& s0,
+                              const std::vector<int>& refs0, const std::vector<Eigen::Matrix<double, D, 1>>& p,
+                              const std::vector<std::array<int, D + 1>>& s)
+{
+  if(refs0.size() != s0.size()) return std::vector<int>(s.size(), 0);
+  std::vector<Eigen::Matrix<double, D, 1>> c;
+  for(const auto& t : s) {
+    Eigen::Matrix<double, D, 1> x = Eigen::Matrix<double, D, 1>::Zero();
+    for(int k = 0; k <= D; ++k) x += p[t[k]];
+    c.push_back(x / (D + 1));
+  }
+  const CGAL::LCT::internal::Simplex_locator<D> loc(p0, s0);
+  std::vector<int> r;
+  for(const auto& x : c) {
+    int t;
+    std::array<double, D + 1> b;
+    loc.locate(x, t, b);
+    r.push_back(refs0[t]);
+  }
+  return r;
+}
+
+template <int D>
+std::vector<Eigen::Matrix<double, D, 1>> facet_centroids(const std::vector<Eigen::Matrix<double, D, 1>>& p,
+                                                         const std::vector<std::array<int, D>>& f)
+{
+  std::vector<Eigen::Matrix<double, D, 1>> c;
+  for(const auto& e : f) {
+    Eigen::Matrix<double, D, 1> x = Eigen::Matrix<double, D, 1>::Zero();
+    for(int k = 0; k < D; ++k) x += p[e[k]];
+    c.push_back(x / D);
+  }
+  return c;
+}
+
+static void write_fields(const std::string& file, int dim, const std::vector<std::vector<double>>& f)
+{
+  CGAL::LCT::IO::Medit_sol s;
+  s.dimension = dim;
+  s.types.assign(f.size(), 1);
+  s.n_vertices = f[0].size();
+  for(std::size_t v = 0; v < s.n_vertices; ++v)
+    for(const auto& u : f) s.values.push_back(u[v]);
+  CGAL::LCT::IO::write_medit_sol(file, s);
+}
+
+static int run_2(const Options& o, const CGAL::LCT::IO::Medit_mesh& m)
+{
+  typedef Eigen::Vector2d P2;
+  typedef Eigen::Matrix2d M2;
+  if(m.triangles.empty()) throw CGAL::LCT::File_format_error(o.mesh, 0, "no Triangles: a 2D mesh is needed");
+  const std::vector<P2> p0 = points_of<2>(m);
+  const auto fields = read_fields(o, 2, p0.size());
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<M2> M = build_metric<2>(o, p0, m.triangles, fields);
+  const CGAL::LCT::Interpolated_metric_field_2 metric(p0, m.triangles, M, CGAL::LCT::Interpolated_metric_field_2::LOG_EUCLIDEAN);
+  // corners: the input's, and the vertices where the constrained edges branch, end or change reference
+  std::map<int, std::set<int>> refs_at;
+  std::map<int, int> degree;
+  for(std::size_t e = 0; e < m.edges.size(); ++e)
+    for(int k = 0; k < 2; ++k) {
+      ++degree[m.edges[e][k]];
+      refs_at[m.edges[e][k]].insert(e < m.edge_refs.size() ? m.edge_refs[e] : 0);
+    }
+  std::vector<int> corners = m.corners;
+  corners.insert(corners.end(), m.required_vertices.begin(), m.required_vertices.end());
+  for(const auto& d : degree)
+    if(d.second != 2 || refs_at[d.first].size() > 1) corners.push_back(d.first);
+  std::sort(corners.begin(), corners.end());
+  corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+  if(m.edges.empty() && !o.quiet)
+    std::cerr << "lct_adapt: warning: " << o.mesh << " has no Edges; the boundary is found from the triangles, with reference 1\n";
+
+  std::vector<P2> p = p0;
+  std::vector<std::array<int, 3>> t = m.triangles;
+  std::vector<std::array<int, 2>> cons = m.edges, cons_out;
+  if(cons.empty()) { // the boundary edges of the triangulation
+    std::map<std::pair<int, int>, int> cnt;
+    for(const auto& tr : t)
+      for(int k = 0; k < 3; ++k) ++cnt[{std::min(tr[k], tr[(k + 1) % 3]), std::max(tr[k], tr[(k + 1) % 3])}];
+    for(const auto& kv : cnt) if(kv.second == 1) cons.push_back({{kv.first.first, kv.first.second}});
+  }
+  const auto np = lct::number_of_vertices(o.vertices).maximum_running_time(o.time_limit).visitor(Progress{o.quiet});
+  const CGAL::Mesh_optimization_return_code rc = CGAL::LCT::optimize_triangle_mesh_2(p, t, cons, metric, np, corners, &cons_out);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  CGAL::LCT::IO::Medit_mesh out;
+  out.dimension = 2;
+  for(const auto& x : p) out.vertices.push_back({{x[0], x[1], 0.}});
+  out.vertex_refs.assign(p.size(), 0);
+  out.triangles = t;
+  out.triangle_refs = element_refs<2>(p0, m.triangles, m.triangle_refs, p, t);
+  out.edges = cons_out;
+  const auto near = closest_facets<2>(p0, cons, facet_centroids<2>(p, cons_out));
+  for(std::size_t e = 0; e < cons_out.size(); ++e) {
+    const int r = near[e] >= 0 && std::size_t(near[e]) < m.edge_refs.size() ? m.edge_refs[near[e]] : 1;
+    out.edge_refs.push_back(r);
+    for(int k = 0; k < 2; ++k) out.vertex_refs[cons_out[e][k]] = r;
+  }
+  for(int c : corners) // the corners are kept: the output vertex at the same place
+    for(std::size_t v = 0; v < p.size(); ++v)
+      if((p[v] - p0[c]).norm() == 0) { out.corners.push_back(int(v)); break; }
+  CGAL::LCT::IO::write_mesh_file(o.out, out);
+  if(!o.metric_out.empty()) {
+    std::vector<std::array<double, 4>> T;
+    for(const auto& x : M) T.push_back({{x(0, 0), x(0, 1), x(1, 0), x(1, 1)}});
+    CGAL::LCT::IO::write_medit_sol(o.metric_out, CGAL::LCT::IO::tensors_to_sol_2(T));
+  }
+  if(!o.field_out.empty()) {
+    std::vector<std::vector<double>> f;
+    for(const auto& u : fields) f.push_back(CGAL::LCT::transfer_field<2>(p0, m.triangles, u, p));
+    write_fields(o.field_out, 2, f);
+  }
+  const auto q = CGAL::LCT::compute_quality_report_2(p, t, metric);
+  std::cerr << "lct_adapt: " << q.vertices << " vertices, " << q.triangles << " triangles in " << seconds
+            << " s (return code " << int(rc) << ", metric complexity "
+            << CGAL::LCT::metric_complexity<2>(p0, m.triangles, M) << ")\n"
+            << "  xi    min/avg " << q.xi.min << " / " << q.xi.avg << "\n"
+            << "  theta min/avg " << q.theta.min << " / " << q.theta.avg << " deg, " << q.percent_theta_below_30
+            << "% below 30 deg\n";
+  return 0;
+}
+
+static int run_3(const Options& o, const CGAL::LCT::IO::Medit_mesh& m)
+{
+  typedef Eigen::Vector3d P3;
+  typedef Eigen::Matrix3d M3;
+  if(m.tetrahedra.empty()) throw CGAL::LCT::File_format_error(o.mesh, 0, "no Tetrahedra: a 3D mesh is needed");
+  const std::vector<P3> p0 = points_of<3>(m);
+  const auto fields = read_fields(o, 3, p0.size());
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<M3> M = build_metric<3>(o, p0, m.tetrahedra, fields);
+  const CGAL::LCT::Interpolated_metric_field_3 metric(p0, m.tetrahedra, M, CGAL::LCT::Interpolated_metric_field_3::LOG_EUCLIDEAN);
+  CGAL::LCT::Tetrahedral_mesh_3 mesh;
+  mesh.points = p0;
+  mesh.tetrahedra = m.tetrahedra;
+  mesh.subdomains = m.tetrahedron_refs;
+  const auto np = lct::number_of_vertices(o.vertices).maximum_running_time(o.time_limit).visitor(Progress{o.quiet});
+  const CGAL::Mesh_optimization_return_code rc = CGAL::LCT::optimize_tetrahedral_mesh(mesh, metric, np);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  CGAL::LCT::IO::Medit_mesh out;
+  out.dimension = 3;
+  for(const auto& x : mesh.points) out.vertices.push_back({{x[0], x[1], x[2]}});
+  out.vertex_refs.assign(mesh.points.size(), 0);
+  out.tetrahedra = mesh.tetrahedra;
+  out.tetrahedron_refs = mesh.subdomains.empty() ? std::vector<int>(mesh.tetrahedra.size(), 1) : mesh.subdomains;
+  out.triangles = mesh.boundary_faces;
+  // boundary face references: the input's boundary face closest to each new face's centroid
+  // (the input's patches otherwise)
+  const auto near = closest_facets<3>(p0, m.triangles, facet_centroids<3>(mesh.points, mesh.boundary_faces));
+  for(std::size_t f = 0; f < mesh.boundary_faces.size(); ++f) {
+    const int r = near[f] >= 0 && std::size_t(near[f]) < m.triangle_refs.size() ? m.triangle_refs[near[f]]
+                                                                                 : mesh.boundary_patches[f] + 1;
+    out.triangle_refs.push_back(r);
+    for(int k = 0; k < 3; ++k) out.vertex_refs[mesh.boundary_faces[f][k]] = r;
+  }
+  CGAL::LCT::IO::write_mesh_file(o.out, out);
+  if(!o.metric_out.empty()) {
+    std::vector<std::array<double, 9>> T;
+    for(const auto& x : M) T.push_back({{x(0, 0), x(0, 1), x(0, 2), x(1, 0), x(1, 1), x(1, 2), x(2, 0), x(2, 1), x(2, 2)}});
+    CGAL::LCT::IO::write_medit_sol(o.metric_out, CGAL::LCT::IO::tensors_to_sol_3(T));
+  }
+  if(!o.field_out.empty()) {
+    std::vector<std::vector<double>> f;
+    for(const auto& u : fields) f.push_back(CGAL::LCT::transfer_field<3>(p0, m.tetrahedra, u, mesh.points));
+    write_fields(o.field_out, 3, f);
+  }
+  const auto q = CGAL::LCT::compute_quality_report_3(mesh.points, mesh.tetrahedra, metric);
+  std::cerr << "lct_adapt: " << q.vertices << " vertices, " << q.tetrahedra << " tetrahedra in " << seconds
+            << " s (return code " << int(rc) << ", metric complexity "
+            << CGAL::LCT::metric_complexity<3>(p0, m.tetrahedra, M) << ")\n"
+            << "  dihedral min/avg " << q.theta.min << " / " << q.theta.avg << " deg, " << q.slivers << " slivers\n";
+  return 0;
+}
+
+int main(int argc, char** argv)
+{
+  std::vector<std::string> args(argv + 1, argv + argc);
+  Options o;
+  try {
+    if(args.empty()) { usage(std::cerr); return 2; }
+    for(std::size_t i = 0; i < args.size(); ++i) {
+      const std::string& a = args[i];
+      auto value = [&]() -> std::string {
+        if(i + 1 >= args.size()) throw Invalid_input_error("option " + a + " needs a value");
+        return args[++i];
+      };
+      auto positive = [&](const char* what) {
+        const double v = parse_double(value(), a);
+        if(!(v > 0)) throw Invalid_input_error(a + " must be positive" + what);
+        return v;
+      };
+      if(a == "-h" || a == "--help") { usage(std::cout); return 0; }
+      else if(a == "--version") {
+        std::cout << "lct_adapt (LCT_mesh_optimization) " CGAL_LCT_VERSION ", CGAL " CGAL_VERSION_STR "\n";
+        return 0;
+      }
+      else if(a == "--mesh") o.mesh = value();
+      else if(a == "--field") o.fields.push_back(value());
+      else if(a == "--complexity") o.complexity = positive("");
+      else if(a == "--vertices") {
+        const double v = parse_double(value(), a);
+        if(!(v >= 4) || v != std::floor(v)) throw Invalid_input_error("--vertices must be an integer >= 4");
+        o.vertices = std::size_t(v);
+      }
+      else if(a == "--error") o.error = positive("");
+      else if(a == "--norm") {
+        o.norm = parse_double(value(), a);
+        if(!(o.norm >= 1)) throw Invalid_input_error("--norm must be at least 1");
+      }
+      else if(a == "--hmin") o.hmin = positive("");
+      else if(a == "--hmax") o.hmax = positive("");
+      else if(a == "--max-anisotropy") {
+        o.anisotropy = parse_double(value(), a);
+        if(!(o.anisotropy >= 1)) throw Invalid_input_error("--max-anisotropy must be at least 1");
+      }
+      else if(a == "--gradation") {
+        o.gradation = parse_double(value(), a);
+        if(!(o.gradation > 1)) throw Invalid_input_error("--gradation must be greater than 1");
+      }
+      else if(a == "--time-limit") o.time_limit = positive("");
+      else if(a == "-o") o.out = value();
+      else if(a == "--metric-out") o.metric_out = value();
+      else if(a == "--field-out") o.field_out = value();
+      else if(a == "--quiet") o.quiet = true;
+      else throw Invalid_input_error("unknown option '" + a + "' (see --help)");
+    }
+    if(o.mesh.empty()) throw Invalid_input_error("--mesh is required");
+    if(o.fields.empty()) throw Invalid_input_error("--field is required (one or more)");
+    if(o.out.empty()) throw Invalid_input_error("-o is required");
+    if(int(o.complexity > 0) + int(o.vertices > 0) + int(o.error > 0) != 1)
+      throw Invalid_input_error("give exactly one of --complexity, --vertices and --error");
+    if(o.hmin > 0 && o.hmax > 0 && !(o.hmin < o.hmax)) throw Invalid_input_error("--hmin must be smaller than --hmax");
+    const CGAL::LCT::IO::Medit_mesh m = CGAL::LCT::IO::read_mesh_file(o.mesh);
+    if(!o.quiet)
+      std::cerr << "lct_adapt: " << o.mesh << ": " << m.vertices.size() << " vertices, " << o.fields.size()
+                << " field file(s)\n";
+    try {
+      return m.dimension == 2 ? run_2(o, m) : run_3(o, m);
+    } catch(const CGAL::LCT::File_format_error&) { throw; }
+    catch(const Invalid_input_error& e) { throw Invalid_input_error(o.mesh + ": " + e.what()); }
+  } catch(const Invalid_input_error& e) {
+    std::cerr << "lct_adapt: error: " << e.what() << "\n";
+    return 2;
+  } catch(const std::exception& e) {
+    std::cerr << "lct_adapt: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}
