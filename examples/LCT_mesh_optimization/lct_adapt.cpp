@@ -49,6 +49,7 @@ static void usage(std::ostream& os)
         "  --time-limit S          seconds for the remeshing\n"
         "  -o OUT.mesh             the new mesh (Medit .mesh or Gmsh .msh)\n"
         "  --metric-out F.sol      the metric on the input mesh (SolAtVertices, symmetric tensors)\n"
+        "  --metric-only           write the metric (--metric-out) and stop: no remeshing, no -o\n"
         "  --field-out F.sol       the fields interpolated linearly on the new mesh's vertices\n"
         "  --quiet                 no progress output;   --version   print the version and exit\n";
 }
@@ -67,7 +68,7 @@ struct Options
   std::vector<std::string> fields;
   double complexity = 0, error = 0, norm = 2, hmin = 0, hmax = 0, anisotropy = 0, gradation = 0, time_limit = 0;
   std::size_t vertices = 0;
-  bool quiet = false;
+  bool quiet = false, metric_only = false;
 };
 
 struct Progress
@@ -297,6 +298,22 @@ static void write_fields(const std::string& file, int dim, const std::vector<std
   CGAL::LCT::IO::write_medit_sol(file, s);
 }
 
+static int write_metric_2(const std::string& file, const std::vector<Eigen::Matrix2d>& M)
+{
+  std::vector<std::array<double, 4>> T;
+  for(const auto& x : M) T.push_back({{x(0, 0), x(0, 1), x(1, 0), x(1, 1)}});
+  CGAL::LCT::IO::write_medit_sol(file, CGAL::LCT::IO::tensors_to_sol_2(T));
+  return 0;
+}
+
+static int write_metric_3(const std::string& file, const std::vector<Eigen::Matrix3d>& M)
+{
+  std::vector<std::array<double, 9>> T;
+  for(const auto& x : M) T.push_back({{x(0, 0), x(0, 1), x(0, 2), x(1, 0), x(1, 1), x(1, 2), x(2, 0), x(2, 1), x(2, 2)}});
+  CGAL::LCT::IO::write_medit_sol(file, CGAL::LCT::IO::tensors_to_sol_3(T));
+  return 0;
+}
+
 static int run_2(const Options& o, const CGAL::LCT::IO::Medit_mesh& m)
 {
   typedef Eigen::Vector2d P2;
@@ -306,6 +323,7 @@ static int run_2(const Options& o, const CGAL::LCT::IO::Medit_mesh& m)
   const auto fields = read_fields(o, 2, p0.size());
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<M2> M = build_metric<2>(o, p0, m.triangles, fields);
+  if(o.metric_only) return write_metric_2(o.metric_out, M);
   const CGAL::LCT::Interpolated_metric_field_2 metric(p0, m.triangles, M, CGAL::LCT::Interpolated_metric_field_2::LOG_EUCLIDEAN);
   // corners: the input's, and the vertices where the constrained edges branch, end or change reference
   std::map<int, std::set<int>> refs_at;
@@ -354,11 +372,7 @@ static int run_2(const Options& o, const CGAL::LCT::IO::Medit_mesh& m)
     for(std::size_t v = 0; v < p.size(); ++v)
       if((p[v] - p0[c]).norm() == 0) { out.corners.push_back(int(v)); break; }
   CGAL::LCT::IO::write_mesh_file(o.out, out);
-  if(!o.metric_out.empty()) {
-    std::vector<std::array<double, 4>> T;
-    for(const auto& x : M) T.push_back({{x(0, 0), x(0, 1), x(1, 0), x(1, 1)}});
-    CGAL::LCT::IO::write_medit_sol(o.metric_out, CGAL::LCT::IO::tensors_to_sol_2(T));
-  }
+  if(!o.metric_out.empty()) write_metric_2(o.metric_out, M);
   if(!o.field_out.empty()) {
     std::vector<std::vector<double>> f;
     for(const auto& u : fields) f.push_back(CGAL::LCT::transfer_field<2>(p0, m.triangles, u, p));
@@ -383,6 +397,7 @@ static int run_3(const Options& o, const CGAL::LCT::IO::Medit_mesh& m)
   const auto fields = read_fields(o, 3, p0.size());
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<M3> M = build_metric<3>(o, p0, m.tetrahedra, fields);
+  if(o.metric_only) return write_metric_3(o.metric_out, M);
   const CGAL::LCT::Interpolated_metric_field_3 metric(p0, m.tetrahedra, M, CGAL::LCT::Interpolated_metric_field_3::LOG_EUCLIDEAN);
   CGAL::LCT::Tetrahedral_mesh_3 mesh;
   mesh.points = p0;
@@ -409,11 +424,7 @@ static int run_3(const Options& o, const CGAL::LCT::IO::Medit_mesh& m)
     for(int k = 0; k < 3; ++k) out.vertex_refs[mesh.boundary_faces[f][k]] = r;
   }
   CGAL::LCT::IO::write_mesh_file(o.out, out);
-  if(!o.metric_out.empty()) {
-    std::vector<std::array<double, 9>> T;
-    for(const auto& x : M) T.push_back({{x(0, 0), x(0, 1), x(0, 2), x(1, 0), x(1, 1), x(1, 2), x(2, 0), x(2, 1), x(2, 2)}});
-    CGAL::LCT::IO::write_medit_sol(o.metric_out, CGAL::LCT::IO::tensors_to_sol_3(T));
-  }
+  if(!o.metric_out.empty()) write_metric_3(o.metric_out, M);
   if(!o.field_out.empty()) {
     std::vector<std::vector<double>> f;
     for(const auto& u : fields) f.push_back(CGAL::LCT::transfer_field<3>(p0, m.tetrahedra, u, mesh.points));
@@ -477,11 +488,14 @@ int main(int argc, char** argv)
       else if(a == "--metric-out") o.metric_out = value();
       else if(a == "--field-out") o.field_out = value();
       else if(a == "--quiet") o.quiet = true;
+      else if(a == "--metric-only") o.metric_only = true;
       else throw Invalid_input_error("unknown option '" + a + "' (see --help)");
     }
     if(o.mesh.empty()) throw Invalid_input_error("--mesh is required");
     if(o.fields.empty()) throw Invalid_input_error("--field is required (one or more)");
-    if(o.out.empty()) throw Invalid_input_error("-o is required");
+    if(o.metric_only ? o.metric_out.empty() : o.out.empty())
+      throw Invalid_input_error(o.metric_only ? "--metric-only needs --metric-out" : "-o is required");
+    if(o.metric_only && o.vertices > 0) throw Invalid_input_error("--metric-only takes --complexity or --error, not --vertices");
     if(int(o.complexity > 0) + int(o.vertices > 0) + int(o.error > 0) != 1)
       throw Invalid_input_error("give exactly one of --complexity, --vertices and --error");
     if(o.hmin > 0 && o.hmax > 0 && !(o.hmin < o.hmax)) throw Invalid_input_error("--hmin must be smaller than --hmax");

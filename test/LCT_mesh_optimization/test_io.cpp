@@ -176,6 +176,31 @@ TEST(IO_Medit, ReadsCommentsCaseAndLayout)
   EXPECT_EQ(n.corners, (std::vector<int>{1}));
 }
 
+TEST(IO_Medit, ReadsFreeFemSavemeshFiles)
+{
+  // the layout of FreeFem++'s savemesh (BAMG's flavour): quoted Identifier and Geometry strings,
+  // geometry links with an abscissa
+  Temp_file f(".mesh");
+  f.write("MeshVersionFormatted 1\n\nDimension\n2\n\nIdentifier\n\";1, Date: 26/12/18 14:23 22s\"\n\n"
+          "Geometry\n\"c0.mesh.gmsh\"\n\nVertices\n4\n0 0 1\n1 0 2\n1 1 3\n0 1 4\n\n"
+          "Edges\n4\n1 2 1\n2 3 2\n3 4 3\n4 1 4\n\nTriangles\n2\n1 2 3 0\n1 3 4 0\n\n"
+          "SubDomainFromMesh\n1\n3 1 1 0\n\nSubDomainFromGeom\n1\n2 1 1 0\n\n"
+          "VertexOnGeometricVertex\n2\n 1 1\n 2 2\nVertexOnGeometricEdge\n1\n3 2 0.5\n\n"
+          "EdgeOnGeometricEdge\n2\n1 1\n2 2\n\nEnd\n");
+  const Medit_mesh m = read_medit_mesh(f.path);
+  EXPECT_EQ(m.vertices.size(), 4u);
+  EXPECT_EQ(m.edges.size(), 4u);
+  EXPECT_EQ(m.edge_refs[3], 4);
+  EXPECT_EQ(m.triangles.size(), 2u);
+  // an Identifier without its string, or with an unterminated one
+  Temp_file g(".mesh");
+  g.write("MeshVersionFormatted 1\nDimension 2\nIdentifier\nVertices\n1\n0 0 0\nEnd\n");
+  expect_format_error([&] { read_medit_mesh(g.path); }, g.path, 3);
+  Temp_file h(".mesh");
+  h.write("MeshVersionFormatted 1\nDimension 2\nIdentifier \"abc\nVertices\n1\n0 0 0\nEnd\n");
+  expect_format_error([&] { read_medit_mesh(h.path); }, h.path, 3);
+}
+
 TEST(IO_Medit, SkipsKnownSections)
 {
   Temp_file f(".mesh");

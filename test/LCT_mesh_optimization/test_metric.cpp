@@ -132,6 +132,28 @@ TEST(Metric_HessianRecovery, ExactOnQuadratics2D)
   }
 }
 
+TEST(Metric_HessianRecovery, ExactOnQuadraticsOnStretchedMeshes)
+{
+  // adapted meshes are anisotropic: patches stretched 1:10^4 (the fit runs in the patch's
+  // whitened coordinates, else its conditioning test would refuse every ring)
+  std::vector<P2> p; std::vector<std::array<int, 3>> t;
+  square_mesh(12, 0.3, 9, p, t);
+  const double c = std::cos(0.4), s = std::sin(0.4);
+  for(auto& x : p) x = P2(c * x[0] - s * 1e-4 * x[1], s * x[0] + c * 1e-4 * x[1]);
+  // a quadratic whose Hessian fits the mesh (as on an adapted mesh): 10^8 times larger across
+  const M2 Q = (M2() << c, -s, s, c).finished();
+  const M2 H = Q * (M2() << 2., 0., 0., -3e8).finished() * Q.transpose();
+  std::vector<double> u;
+  for(const auto& x : p) u.push_back(1. + x[0] + 0.5 * x.dot(H * x));
+  const auto R = CGAL::LCT::recover_hessians<2>(p, t, u);
+  for(std::size_t v = 0; v < p.size(); ++v) {
+    const M2 E = Q.transpose() * (R[v] - H) * Q; // in the mesh's frame, each entry against its scale
+    ASSERT_LT(std::abs(E(0, 0)), 1e-6 * 2) << "vertex " << v;
+    ASSERT_LT(std::abs(E(0, 1)), 1e-6 * std::sqrt(2 * 3e8)) << "vertex " << v;
+    ASSERT_LT(std::abs(E(1, 1)), 1e-6 * 3e8) << "vertex " << v;
+  }
+}
+
 TEST(Metric_HessianRecovery, ExactOnQuadratics3D)
 {
   std::vector<P3> p; std::vector<std::array<int, 4>> t;

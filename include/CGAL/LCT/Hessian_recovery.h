@@ -113,7 +113,9 @@ constexpr int polynomial_size(int degree)
 
 /// least-squares fit of a polynomial of degree 2 (a + g.x + x^T H x / 2) or 3 (plus the cubic
 /// terms) to the values at the points x (in R^D, centred on the patch's vertex); H is its
-/// Hessian at the vertex. Returns false when the points do not determine the polynomial.
+/// Hessian at the vertex. Returns false when the points do not determine the polynomial, or
+/// its least-squares system is worse conditioned than `min_conditioning` (the ratio of the last
+/// to the first diagonal entry of the pivoted QR factor).
 template <int D>
 bool fit_polynomial_hessian(const std::vector<Vec<D>>& x, const std::vector<double>& u, int degree, Mat<D>& H,
                            double min_conditioning = 1e-3)
@@ -121,13 +123,19 @@ bool fit_polynomial_hessian(const std::vector<Vec<D>>& x, const std::vector<doub
   const int m = polynomial_size<D>(degree);
   const int n = int(x.size());
   if(n < m) return false;
-  double h = 0;
-  for(const auto& p : x) h = std::max(h, p.norm());
-  if(!(h > 0)) return false;
+  // the fit runs in whitened coordinates q = W x (W^T W = inverse of the second moments of the
+  // patch about the vertex): on an anisotropic mesh the patch is stretched, and in its own
+  // coordinates the least-squares system would be ill-conditioned by the stretching squared
+  Mat<D> C = Mat<D>::Zero();
+  for(const auto& p : x) C += p * p.transpose();
+  C /= double(n);
+  Eigen::SelfAdjointEigenSolver<Mat<D>> es(C);
+  if(!(es.eigenvalues().minCoeff() > 1e-24 * es.eigenvalues().maxCoeff())) return false; // flat patch
+  const Mat<D> W = es.eigenvalues().cwiseSqrt().cwiseInverse().asDiagonal() * es.eigenvectors().transpose();
   Eigen::MatrixXd A(n, m);
   Eigen::VectorXd b(n);
   for(int r = 0; r < n; ++r) {
-    const Vec<D> q = x[r] / h; // scaled to the unit ball: conditioning independent of h
+    const Vec<D> q = W * x[r];
     int c = 0;
     A(r, c++) = 1.;
     for(int i = 0; i < D; ++i) A(r, c++) = q[i];
@@ -147,8 +155,10 @@ bool fit_polynomial_hessian(const std::vector<Vec<D>>& x, const std::vector<doub
   if(!(rm > min_conditioning * r0)) return false;
   const Eigen::VectorXd c = qr.solve(b);
   int k = 1 + D;
+  Mat<D> Hq;
   for(int i = 0; i < D; ++i)
-    for(int j = i; j < D; ++j) { H(i, j) = H(j, i) = c[k++] / (h * h); }
+    for(int j = i; j < D; ++j) { Hq(i, j) = Hq(j, i) = c[k++]; }
+  H = W.transpose() * Hq * W; // u(x) = v(W x): the Hessian in x
   return true;
 }
 
@@ -163,22 +173,26 @@ std::vector<Mat<D>> recover_on_patches(std::size_t n, const std::vector<std::arr
   const auto on_boundary = boundary_vertex_flags<K>(n, simplices);
   std::vector<Mat<D>> H(n, Mat<D>::Zero());
   std::vector<int> mark(n, -1), patch;
+  int stamp = 0;
   std::vector<Vec<D>> x;
   std::vector<double> u;
   for(std::size_t v = 0; v < n; ++v) {
     if(nb[v].empty()) continue; // a vertex of no simplex: nothing to recover (Hessian 0)
     // a cubic fit (a quadratic where the patch cannot determine one, on tiny meshes); a boundary
     // vertex's patch is one-sided: at least 3 rings, so that it spans enough layers inward
+    // last resort: the quadratic on the widest patch, any conditioning (only an exactly
+    // degenerate patch fails)
     bool ok = false;
-    for(int degree = 3; degree >= 2 && !ok; --degree) {
+    for(int attempt = 0; attempt < 3 && !ok; ++attempt) {
+      const int degree = attempt == 0 ? 3 : 2;
       const int m = polynomial_size<D>(degree);
-      for(int rings = on_boundary[v] ? 3 : 1; rings <= 6 && !ok; ++rings) {
-        k_ring(int(v), rings, nb, patch, mark, int(v) * 16 + degree * 7 + rings);
+      for(int rings = attempt == 2 ? 6 : on_boundary[v] ? 3 : 1; rings <= 6 && !ok; ++rings) {
+        k_ring(int(v), rings, nb, patch, mark, ++stamp);
         if(int(patch.size()) < 2 * m && rings < 6) continue;
         local(int(v), patch, x);
         u.resize(patch.size());
         for(std::size_t i = 0; i < patch.size(); ++i) u[i] = values[patch[i]];
-        ok = fit_polynomial_hessian<D>(x, u, degree, H[v]);
+        ok = fit_polynomial_hessian<D>(x, u, degree, H[v], attempt == 2 ? 1e-12 : 1e-3);
       }
     }
     if(!ok)

@@ -149,6 +149,25 @@ public:
     return true;
   }
 
+  /// skips the quoted string after the keyword `kw` (on the same line or the next non-blank
+  /// one, possibly with spaces inside the quotes)
+  void skip_string(const std::string& kw)
+  {
+    const std::size_t n = m_text.size();
+    while(m_pos < n && is_space(m_text[m_pos])) {
+      if(m_text[m_pos] == '\n')
+        ++m_line;
+      ++m_pos;
+    }
+    if(m_pos >= n || m_text[m_pos] != '"')
+      fail("expected a quoted string after " + medit_quote(kw));
+    const std::size_t close = m_text.find('"', m_pos + 1);
+    const std::size_t eol = m_text.find('\n', m_pos + 1);
+    if(close == std::string::npos || (eol != std::string::npos && close > eol))
+      fail("unterminated string after " + medit_quote(kw));
+    m_pos = close + 1;
+  }
+
   /// line of the last token returned (1 before any token)
   long line() const { return m_tok_line; }
   const std::string& file() const { return m_file; }
@@ -384,6 +403,17 @@ inline void medit_skipped_section(const std::string& kw, int dim, int& width, bo
     width = 7;
   else if(kw == "hexahedra")
     width = 9;
+  // BAMG's (FreeFem++'s savemesh) geometry links: SubDomainFromMesh/FromGeom (type, element,
+  // orientation, reference), VertexOnGeometricVertex, EdgeOnGeometricEdge, VertexOnVertex
+  // (two indices), VertexOnGeometricEdge and VertexOnEdge (two indices and an abscissa)
+  else if(kw == "subdomainfrommesh" || kw == "subdomainfromgeom")
+    width = 4;
+  else if(kw == "vertexongeometricvertex" || kw == "edgeongeometricedge" || kw == "vertexonvertex")
+    width = 2;
+  else if(kw == "vertexongeometricedge" || kw == "vertexonedge") {
+    width = 3;
+    doubles = true;
+  }
 }
 
 } // namespace internal
@@ -393,7 +423,9 @@ inline void medit_skipped_section(const std::string& kw, int dim, int& width, bo
   Reads an ASCII Medit `.mesh` file (`MeshVersionFormatted` 1 or 2, `Dimension` 2 or 3).
   Reads `Vertices`, `Edges`, `Triangles`, `Tetrahedra`, `Corners` and `RequiredVertices`; skips
   `Ridges`, `RequiredEdges`, `Normals`, `NormalAtVertices`, `Tangents`, `TangentAtVertices`,
-  `TangentAtEdges`, `Quadrilaterals`, `Hexahedra`, `Prisms` and a few more.
+  `TangentAtEdges`, `Quadrilaterals`, `Hexahedra`, `Prisms` and a few more, and the sections of
+  BAMG's flavour that FreeFem++'s `savemesh` writes (`Identifier`, `Geometry`,
+  `SubDomainFromMesh`, `VertexOnGeometricEdge`, ...).
   \throws File_format_error naming the file and line on any malformed input.
 */
 inline Medit_mesh read_medit_mesh(const std::string& filename)
@@ -512,6 +544,8 @@ inline Medit_mesh read_medit_mesh(const std::string& filename)
       out.reserve(tz.reserve_hint(n, 1));
       for(std::size_t i = 0; i < n; ++i)
         out.push_back(tz.read_vertex_index(section, nv));
+    } else if(kw == "identifier" || kw == "geometry") {
+      tz.skip_string(tok); // BAMG's (FreeFem++'s) "Identifier" and "Geometry": a quoted string
     } else {
       int width = -1;
       bool doubles = false;
@@ -719,6 +753,8 @@ inline Medit_sol read_medit_sol(const std::string& filename)
           if(at_vertices)
             s.values.push_back(v);
         }
+    } else if(kw == "identifier") {
+      tz.skip_string(tok);
     } else if(Medit_tokenizer::looks_numeric(tok)) {
       tz.fail("expected a keyword, found " + internal::medit_quote(tok) +
               " (count mismatch: more values than announced in the previous section?)");

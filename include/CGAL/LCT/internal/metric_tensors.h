@@ -102,11 +102,13 @@ Eigen::Matrix<double, D, D> spd_logarithm(const Eigen::Matrix<double, D, D>& M)
   return 0.5 * (R + R.transpose());
 }
 
-/// exp L of a symmetric matrix
+/// exp L of a symmetric matrix (closed-form eigen-decomposition: the eigenvalues of a logarithm
+/// are of moderate size, so its absolute accuracy is enough; this is on the metric field's path)
 template <int D>
 Eigen::Matrix<double, D, D> spd_exponential(const Eigen::Matrix<double, D, D>& L)
 {
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, D, D>> es(Eigen::Matrix<double, D, D>(0.5 * (L + L.transpose())));
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, D, D>> es;
+  es.computeDirect(Eigen::Matrix<double, D, D>(0.5 * (L + L.transpose())));
   const Eigen::Matrix<double, D, 1> l = es.eigenvalues().array().exp().matrix();
   const Eigen::Matrix<double, D, D> R = es.eigenvectors() * l.asDiagonal() * es.eigenvectors().transpose();
   return 0.5 * (R + R.transpose());
