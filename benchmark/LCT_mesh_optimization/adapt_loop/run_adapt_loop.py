@@ -16,6 +16,7 @@ against the vertex count (PNG).
 
   python3 run_adapt_loop.py --bin-dir ../../../build/bin [--counts 1000,4000,16000] [--problems 1,2]
           [--iterations 8] [--work /tmp/adapt_loop] [--png adapt_loop.png] [--markdown table.md]
+  python3 run_adapt_loop.py --from-json /tmp/adapt_loop/results.json --png adapt_loop.png
 """
 import argparse
 import json
@@ -57,7 +58,8 @@ def adaptmesh_loop(args, pb, target, cwd):
     best = None
     for attempt in range(5):
         out, _ = freefem(args, cwd, ["adaptmesh_loop.edp", "-problem", str(pb), "-err", repr(err), "-iterations",
-                                     str(args.iterations), "-out", "ff_%d_%d.mesh" % (pb, target)])
+                                     str(args.iterations), "-out", "ff_%d_%d.mesh" % (pb, target)] +
+                         (["-anisomax", repr(args.ff_anisomax)] if args.ff_anisomax > 0 else []))
         r = result(out)
         r["seconds"] = float(re.findall(r"SECONDS (\S+)", out)[-1])
         r["err"] = err
@@ -113,10 +115,17 @@ def main():
     ap.add_argument("--problems", default="1,2")
     ap.add_argument("--iterations", type=int, default=8)
     ap.add_argument("--lct-options", default="", help="more options for lct_adapt (e.g. '--gradation 2')")
+    ap.add_argument("--ff-anisomax", type=float, default=0, help="adaptmesh's anisomax (default: its own default)")
     ap.add_argument("--work", default="/tmp/lct_adapt_loop")
     ap.add_argument("--png", default="")
     ap.add_argument("--markdown", default="")
+    ap.add_argument("--from-json", default="", help="no run: the table and the plot of a previous run's results.json")
     args = ap.parse_args()
+    if args.from_json:
+        with open(args.from_json) as f:
+            rows = [tuple(r) for r in json.load(f)]
+        report(args, rows)
+        return
     if shutil.which(args.freefem) is None:
         sys.exit("%s not found (Debian: apt-get install freefem++)" % args.freefem)
     os.makedirs(args.work, exist_ok=True)
@@ -133,6 +142,13 @@ def main():
             rows.append((pb, n, ff, ours))
             print("problem %d, target %d: adaptmesh %d v L2 %.3e H1 %.3e, ours %d v L2 %.3e H1 %.3e" %
                   (pb, n, ff["nv"], ff["L2"], ff["H1"], ours["nv"], ours["L2"], ours["H1"]), flush=True)
+            with open(os.path.join(args.work, "results.json"), "w") as f:
+                json.dump(rows, f, indent=1)
+    print("results in", os.path.join(args.work, "results.json"))
+    report(args, rows)
+
+
+def report(args, rows):
     lines = ["| problem | loop | vertices | L2 error | H1 error | interp. L2 | theta min/avg (metric) | time |",
              "|:--|:--|--:|--:|--:|--:|--:|--:|"]
     for pb, n, ff, ours in rows:
@@ -152,7 +168,7 @@ def main():
             matplotlib.use("Agg")
             import matplotlib.pyplot as plt
         except ImportError:
-            print("matplotlib not found: no plot")
+            print("matplotlib not found: no plot (Debian: python3-matplotlib, then --from-json with /usr/bin/python3)")
             return
         fig, axes = plt.subplots(1, 2, figsize=(10, 4))
         for ax, pb in zip(axes, sorted(set(r[0] for r in rows))):

@@ -88,6 +88,28 @@ void check_p1_field(const std::vector<Eigen::Matrix<double, DP, 1>>& points,
         throw Invalid_input_error(who + ": simplex " + std::to_string(t) + " has a vertex index out of range");
 }
 
+/// per-vertex tangent frames of a triangle surface (normal: the area-weighted mean of the
+/// incident face normals); `degenerate[v]` set where there is no normal (the frame is then
+/// that of the z axis)
+inline std::vector<Eigen::Matrix<double, 3, 2>> surface_frames(const std::vector<Eigen::Vector3d>& points,
+                                                               const std::vector<std::array<int, 3>>& triangles,
+                                                               std::vector<char>* degenerate = nullptr)
+{
+  std::vector<Eigen::Vector3d> n(points.size(), Eigen::Vector3d::Zero());
+  for(const auto& t : triangles) {
+    const Eigen::Vector3d a = (points[t[1]] - points[t[0]]).cross(points[t[2]] - points[t[0]]);
+    for(int k = 0; k < 3; ++k) n[t[k]] += a;
+  }
+  std::vector<Eigen::Matrix<double, 3, 2>> B(points.size());
+  if(degenerate) degenerate->assign(points.size(), 0);
+  for(std::size_t v = 0; v < points.size(); ++v) {
+    const bool ok = n[v].norm() > 0;
+    if(!ok && degenerate) (*degenerate)[v] = 1;
+    B[v] = tangent_basis(ok ? Eigen::Vector3d(n[v].normalized()) : Eigen::Vector3d(0, 0, 1));
+  }
+  return B;
+}
+
 /// the vertices within `rings` rings of v (v first)
 inline void k_ring(int v, int rings, const std::vector<std::vector<int>>& nb, std::vector<int>& out,
                    std::vector<int>& mark, int stamp)
@@ -247,17 +269,10 @@ inline std::vector<Eigen::Matrix3d> recover_surface_hessians(const std::vector<E
 {
   const std::string who = "recover_surface_hessians";
   internal::check_p1_field<3, 3>(points, triangles, values, who);
-  std::vector<Eigen::Vector3d> normal(points.size(), Eigen::Vector3d::Zero());
-  for(const auto& t : triangles) {
-    const Eigen::Vector3d a = (points[t[1]] - points[t[0]]).cross(points[t[2]] - points[t[0]]);
-    for(int k = 0; k < 3; ++k) normal[t[k]] += a;
-  }
-  std::vector<Eigen::Matrix<double, 3, 2>> basis(points.size());
-  for(std::size_t v = 0; v < points.size(); ++v)
-    basis[v] = normal[v].norm() > 0 ? internal::tangent_basis(normal[v].normalized())
-                                    : Eigen::Matrix<double, 3, 2>::Zero();
+  std::vector<char> degenerate;
+  const auto basis = internal::surface_frames(points, triangles, &degenerate);
   auto local = [&](int v, const std::vector<int>& patch, std::vector<internal::Vec<2>>& x) {
-    if(!(normal[v].norm() > 0))
+    if(degenerate[v])
       throw Invalid_input_error(who + ": the faces around vertex " + std::to_string(v) + " are degenerate (no normal)");
     x.resize(patch.size());
     for(std::size_t i = 0; i < patch.size(); ++i) x[i] = basis[v].transpose() * (points[patch[i]] - points[v]);

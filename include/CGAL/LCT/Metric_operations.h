@@ -109,21 +109,6 @@ double simplex_measure(const std::vector<Eigen::Matrix<double, DP, 1>>& p, const
   return std::sqrt(std::max(0., g)) / factorial(K - 1);
 }
 
-/// per-vertex tangent frames of a triangle surface (area-weighted normals)
-inline std::vector<Eigen::Matrix<double, 3, 2>> surface_frames(const std::vector<Eigen::Vector3d>& points,
-                                                               const std::vector<std::array<int, 3>>& triangles)
-{
-  std::vector<Eigen::Vector3d> n(points.size(), Eigen::Vector3d::Zero());
-  for(const auto& t : triangles) {
-    const Eigen::Vector3d a = (points[t[1]] - points[t[0]]).cross(points[t[2]] - points[t[0]]);
-    for(int k = 0; k < 3; ++k) n[t[k]] += a;
-  }
-  std::vector<Eigen::Matrix<double, 3, 2>> B(points.size());
-  for(std::size_t v = 0; v < points.size(); ++v)
-    B[v] = tangent_basis(n[v].norm() > 0 ? Eigen::Vector3d(n[v].normalized()) : Eigen::Vector3d(0, 0, 1));
-  return B;
-}
-
 /// metric-space gradation (Alauzet 2010) over the edges, in the vertex frames: metrics are DxD in
 /// the frame F[v] (DP x D, orthonormal columns; identity when DP == D). Returns the sweep count.
 template <int D, int DP>
