@@ -11,3 +11,6 @@ target_compile_definitions(bench_surface PRIVATE LCT_DATA_DIR="${LCT_DATA_DIR}")
 add_executable(bench_volume bench_volume.cpp)
 target_link_libraries(bench_volume PRIVATE CGAL::LCT_volume)
 target_compile_definitions(bench_volume PRIVATE LCT_DATA_DIR="${LCT_DATA_DIR}")
+# the 3D counterpart of the adaptive loop: interpolation error of a spherical front, ours vs TetGen
+add_executable(bench_adapt_3 bench_adapt_3.cpp)
+target_link_libraries(bench_adapt_3 PRIVATE CGAL::LCT_volume)
