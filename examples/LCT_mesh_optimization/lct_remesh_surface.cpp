@@ -109,15 +109,21 @@ int main(int argc, char** argv)
       else if(a == "--target-edge-length") L = number(next());
       else if(a == "--edge-length-ratio") beta = number(next());
       else if(a == "--no-refine") refine = false;
-      else if(a == "--feature-angle") angle = number(next());
-      else if(a == "--iterations") { const double v = number(next()); if(!(v >= 0)) throw Invalid_input_error("--iterations must be >= 0"); iterations = int(v); }
+      else if(a == "--feature-angle") {
+        angle = number(next());
+        if(!(angle >= 0 && angle <= 180)) throw Invalid_input_error("--feature-angle must be in [0, 180] degrees");
+      }
+      else if(a == "--iterations") { const double v = number(next()); if(!(v >= 0) || v != std::floor(v)) throw Invalid_input_error("--iterations must be an integer >= 0"); iterations = int(v); }
       else if(a == "--time-limit") time_limit = number(next());
       else if(a == "--convergence") convergence = number(next());
       else if(a == "--quality-guard") guard = number(next());
       else if(a == "--valence-flip-tolerance") valence_tol = number(next());
       else if(a == "--min-quality-target") min_q = number(next());
-      else if(a == "--tolerance") tol = number(next());
-      else if(a == "--smoothing") { const double v = number(next()); if(!(v >= 0)) throw Invalid_input_error("--smoothing must be >= 0"); smoothing = int(v); }
+      else if(a == "--tolerance") {
+        tol = number(next());
+        if(!(tol >= 0)) throw Invalid_input_error("--tolerance must be >= 0");
+      }
+      else if(a == "--smoothing") { const double v = number(next()); if(!(v >= 0) || v != std::floor(v)) throw Invalid_input_error("--smoothing must be an integer >= 0"); smoothing = int(v); }
       else if(a == "-o") out_file = next();
       else if(a == "--report") report_file = next();
       else if(a == "--metric-out") sol_file = next();

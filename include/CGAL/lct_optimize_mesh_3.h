@@ -65,6 +65,7 @@ void volume_options_from_np(const NP& np, Optimizer_options& o, Tet_options& to,
   if(!(to.boundary_tolerance >= 0)) throw Invalid_input_error("geometric_tolerance must be >= 0");
   target_vertices = choose_parameter(get_parameter(np, lnp::number_of_vertices), std::size_t(0));
   feature_angle = choose_parameter(get_parameter(np, lnp::feature_angle), defaults::feature_angle);
+  if(!(feature_angle >= 0 && feature_angle <= 180)) throw Invalid_input_error("feature_angle must be in [0, 180] degrees");
 }
 
 /// integral of sqrt(det M) over the mesh (four-point rule per tetrahedron)

@@ -653,6 +653,9 @@ TEST(SurfaceRemeshing_, ToolRemeshesFertilitySmallAndRejectsBadFiles)
   EXPECT_EQ(run_surface_tool("--reference /nonexistent.off"), 2);
   EXPECT_EQ(run_surface_tool(""), 2);
   EXPECT_EQ(run_surface_tool("--reference " + data + "fertility_small.off --vertices -5"), 2);
+  // out-of-range numbers (issue 16, item 3): refused before any work
+  for(const char* opt : {"--tolerance -1", "--feature-angle 500", "--feature-angle -3", "--smoothing 1.5", "--iterations 2.5"})
+    EXPECT_EQ(run_surface_tool("--reference " + data + "fertility_small.off " + opt), 2) << opt;
   EXPECT_EQ(run_surface_tool("--reference " + data + "block_foldovers.off"), 2); // self-intersecting
 }
 

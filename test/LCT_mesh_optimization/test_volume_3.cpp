@@ -555,6 +555,8 @@ TEST(Volume3_, ToolMeshesABoxAndRejectsBadInput)
   }
   EXPECT_EQ(run_volume_tool("--initial " + out + "_bad.mesh"), 2);
   EXPECT_EQ(run_volume_tool("--frobnicate"), 2);
+  EXPECT_EQ(run_volume_tool("--metric fig14 --feature-angle 500"), 2); // out of [0, 180]
+  EXPECT_EQ(run_volume_tool("--metric fig14 --feature-angle -1"), 2);
 }
 
 namespace {
