@@ -67,13 +67,24 @@ std::vector<char> boundary_vertex_flags(std::size_t n, const std::vector<std::ar
   return b;
 }
 
+/// a non-empty mesh whose simplices' vertex indices are in [0, n); `who` names the caller
+template <int K>
+void check_simplices(std::size_t n, const std::vector<std::array<int, K>>& simplices, const std::string& who)
+{
+  if(n == 0 || simplices.empty()) throw Invalid_input_error(who + ": empty mesh");
+  for(std::size_t t = 0; t < simplices.size(); ++t)
+    for(int k = 0; k < K; ++k)
+      if(simplices[t][k] < 0 || simplices[t][k] >= int(n))
+        throw Invalid_input_error(who + ": simplex " + std::to_string(t) + " has a vertex index out of range");
+}
+
 /// checks sizes, indices and finiteness of a P1 field on a simplicial mesh; `who` names the caller
 template <int DP, int K>
 void check_p1_field(const std::vector<Eigen::Matrix<double, DP, 1>>& points,
                     const std::vector<std::array<int, K>>& simplices, const std::vector<double>& values,
                     const std::string& who)
 {
-  if(points.empty() || simplices.empty()) throw Invalid_input_error(who + ": empty mesh");
+  check_simplices<K>(points.size(), simplices, who);
   if(values.size() != points.size())
     throw Invalid_input_error(who + ": " + std::to_string(values.size()) + " values for " +
                               std::to_string(points.size()) + " vertices");
@@ -82,10 +93,6 @@ void check_p1_field(const std::vector<Eigen::Matrix<double, DP, 1>>& points,
     if(!std::isfinite(values[i]))
       throw Invalid_input_error(who + ": the value at vertex " + std::to_string(i) + " is not finite");
   }
-  for(std::size_t t = 0; t < simplices.size(); ++t)
-    for(int k = 0; k < K; ++k)
-      if(simplices[t][k] < 0 || simplices[t][k] >= int(points.size()))
-        throw Invalid_input_error(who + ": simplex " + std::to_string(t) + " has a vertex index out of range");
 }
 
 /// per-vertex tangent frames of a triangle surface (normal: the area-weighted mean of the

@@ -109,6 +109,20 @@ double simplex_measure(const std::vector<Eigen::Matrix<double, DP, 1>>& p, const
   return std::sqrt(std::max(0., g)) / factorial(K - 1);
 }
 
+/// the complexity: the integral of sqrt(det M), sqrt(det M) linear on each simplex
+template <int D, int DP, int K>
+double complexity_of(const std::vector<Eigen::Matrix<double, DP, 1>>& points, const std::vector<std::array<int, K>>& simplices,
+                     const std::vector<Mat<D>>& M)
+{
+  double c = 0;
+  for(const auto& t : simplices) {
+    double r = 0;
+    for(int k = 0; k < K; ++k) r += std::sqrt(std::max(0., M[t[k]].determinant()));
+    c += simplex_measure<DP, K>(points, t) * r / K;
+  }
+  return c;
+}
+
 /// metric-space gradation (Alauzet 2010) over the edges, in the vertex frames: metrics are DxD in
 /// the frame F[v] (DP x D, orthonormal columns; identity when DP == D). Returns the sweep count.
 template <int D, int DP>
@@ -177,16 +191,6 @@ struct Metric_bounds
   }
 };
 
-template <int DP, int K>
-void check_simplices(std::size_t n, const std::vector<std::array<int, K>>& simplices, const std::string& who)
-{
-  if(n == 0 || simplices.empty()) throw Invalid_input_error(who + ": empty mesh");
-  for(std::size_t t = 0; t < simplices.size(); ++t)
-    for(int k = 0; k < K; ++k)
-      if(simplices[t][k] < 0 || simplices[t][k] >= int(n))
-        throw Invalid_input_error(who + ": simplex " + std::to_string(t) + " has a vertex index out of range");
-}
-
 /// s A (bounded and graded) with s such that its complexity is N
 template <int D, int DP, int K>
 std::vector<Mat<D>> scale_to_complexity_in_frames(const std::vector<Eigen::Matrix<double, DP, 1>>& points,
@@ -201,13 +205,7 @@ std::vector<Mat<D>> scale_to_complexity_in_frames(const std::vector<Eigen::Matri
   auto build = [&](double s) {
     for(std::size_t v = 0; v < A.size(); ++v) M[v] = s * A[v];
     bounds.apply<D, DP>(points, edges, F, M);
-    double c = 0;
-    for(const auto& t : simplices) {
-      double r = 0;
-      for(int k = 0; k < K; ++k) r += std::sqrt(std::max(0., M[t[k]].determinant()));
-      c += simplex_measure<DP, K>(points, t) * r / K;
-    }
-    return c;
+    return complexity_of<D, DP, K>(points, simplices, M);
   };
   // the complexity grows with s (like s^(d/2) without bounds): secant steps in log space, kept
   // inside a bracket
@@ -238,7 +236,7 @@ std::vector<Mat<D>> hessian_metrics_in_frames(const std::vector<Eigen::Matrix<do
   using parameters::get_parameter;
   using parameters::is_default_parameter;
   const std::size_t n = points.size();
-  check_simplices<DP, K>(n, simplices, who);
+  check_simplices<K>(n, simplices, who);
   if(H.size() != n)
     throw Invalid_input_error(who + ": " + std::to_string(H.size()) + " Hessians for " + std::to_string(n) + " vertices");
   for(std::size_t v = 0; v < n; ++v)
@@ -291,13 +289,7 @@ double metric_complexity(const std::vector<Eigen::Matrix<double, D, 1>>& points,
                          const std::vector<std::array<int, D + 1>>& simplices,
                          const std::vector<Eigen::Matrix<double, D, D>>& metrics)
 {
-  double c = 0;
-  for(const auto& t : simplices) {
-    double r = 0;
-    for(int k = 0; k <= D; ++k) r += std::sqrt(std::max(0., metrics[t[k]].determinant()));
-    c += internal::simplex_measure<D, D + 1>(points, t) * r / (D + 1);
-  }
-  return c;
+  return internal::complexity_of<D, D, D + 1>(points, simplices, metrics);
 }
 
 /*!
@@ -402,7 +394,7 @@ std::vector<Eigen::Matrix<double, D, D>> scale_metrics_to_complexity(const std::
   using parameters::choose_parameter;
   using parameters::get_parameter;
   const std::string who = "scale_metrics_to_complexity";
-  internal::check_simplices<D, D + 1>(points.size(), simplices, who);
+  internal::check_simplices<D + 1>(points.size(), simplices, who);
   if(metrics.size() != points.size()) throw Invalid_input_error(who + ": one metric per vertex is needed");
   for(std::size_t v = 0; v < metrics.size(); ++v)
     if(!internal::is_spd<D>(metrics[v]))
