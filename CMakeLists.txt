@@ -42,6 +42,16 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # the repository's data files (data/SOURCES.md): tests, example defaults and benchmark defaults read them
 set(LCT_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
+# -DLCT_SANITIZE=address,undefined: every target of this build (tests, tools) is compiled and
+# linked with those sanitizers, any undefined-behaviour report aborts the program
+# (-fno-sanitize-recover); .ci/run runs the test suite of such a build (build-sanitize/)
+set(LCT_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (empty: none)")
+if(LCT_SANITIZE)
+  add_compile_options(-fsanitize=${LCT_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${LCT_SANITIZE})
+  message(STATUS "LCT: sanitizers ${LCT_SANITIZE}")
+endif()
+
 option(LCT_BUILD_TESTS "Build the tests" ON)
 option(LCT_BUILD_BENCHMARKS "Build the benchmarks" ON)
 
@@ -52,6 +62,11 @@ if(LCT_BUILD_TESTS)
 endif()
 if(LCT_BUILD_BENCHMARKS)
   add_subdirectory(benchmark/LCT_mesh_optimization)
+endif()
+# the libFuzzer targets (clang only), see test/LCT_mesh_optimization/fuzz/CMakeLists.txt
+option(LCT_BUILD_FUZZERS "Add the target lct_fuzz (libFuzzer, needs clang)" OFF)
+if(LCT_BUILD_FUZZERS)
+  add_subdirectory(test/LCT_mesh_optimization/fuzz)
 endif()
 
 # the Python module lct (python/), when Debian's pybind11-dev is installed

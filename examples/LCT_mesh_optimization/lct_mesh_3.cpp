@@ -247,6 +247,10 @@ int main(int argc, char** argv)
               << "; flips " << ts.sliver_flips << ", collapses " << ts.sliver_collapses << ", perturbations "
               << ts.sliver_perturbations << ", removals " << ts.sliver_removals << ")\n"
               << "  inverted: " << q.inverted << ", E_LCT " << q.lct_energy << "; " << ts.flips_23 << " 2-3 flips, " << ts.edge_removals << " edge removals, " << ts.flips_22 << " 2-2 flips (" << ts.flip_passes << " flip passes over " << ts.flip_candidates << " tets)\n";
+    if(stats.optimizer.vertex_bound_reached)
+      std::cerr << "lct_mesh_3: warning: the refinement stopped at maximum_number_of_vertices; the mesh is coarser than the metric asks\n";
+    if(rc == CGAL::TIME_LIMIT_REACHED && !quiet)
+      std::cerr << "lct_mesh_3: the time limit was reached (the quality passes ran in the time kept for them)\n";
     if(!q.tet_theta.empty()) {
       const auto& t = mesh.tetrahedra[q.worst_tetrahedron];
       const Eigen::Vector3d c = (mesh.points[t[0]] + mesh.points[t[1]] + mesh.points[t[2]] + mesh.points[t[3]]) / 4.;

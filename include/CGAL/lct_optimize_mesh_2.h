@@ -63,6 +63,7 @@ Optimizer_options options_from_np(const NP& np)
   if(!(o.worst_element_target >= 0 && o.worst_element_target < 1))
     throw Invalid_input_error("min_quality_target must be in [0, 1)");
   if(!(o.time_limit >= 0)) throw Invalid_input_error("time_limit must be >= 0");
+  o.max_vertices = choose_parameter(get_parameter(np, lnp::maximum_number_of_vertices), defaults::maximum_number_of_vertices);
   if(o.max_iterations < 0) throw Invalid_input_error("max_iteration_number must be >= 0");
   if(!(o.target_edge_length > 0)) throw Invalid_input_error("target_edge_length must be positive");
   if(!(o.edge_length_ratio > 1)) throw Invalid_input_error("edge_length_ratio must be > 1");
@@ -71,6 +72,23 @@ Optimizer_options options_from_np(const NP& np)
   auto vis = choose_parameter(get_parameter(np, cnp::visitor), Null_visitor());
   o.visitor = [vis](const Iteration_info& i) { vis.after_iteration(i); };
   return o;
+}
+
+/// a vertex count for messages ("3.2e+09"), also when it is not finite
+inline std::string vertex_count_text(double n)
+{
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", n);
+  return buf;
+}
+
+/// throws when the estimated vertex count `est` of a run is above `max_vertices` (0: no bound)
+inline void check_vertex_estimate(double est, std::size_t max_vertices)
+{
+  if(max_vertices > 0 && !(est <= double(max_vertices)))
+    throw Invalid_input_error("the metric asks for about " + vertex_count_text(est) +
+                              " vertices over the domain, more than maximum_number_of_vertices (" +
+                              std::to_string(max_vertices) + "): scale the metric down or raise the bound");
 }
 
 /// integral of sqrt(det M) over the working mesh (a subdivided midpoint rule per triangle)
@@ -109,16 +127,23 @@ double estimate_vertex_count(const Triangle_mesh_2& mesh, const MetricField& met
 /// The paper's initial mesh of a polygonal domain: the boundary split to metric length about L
 /// (for the metric scaled to aim at `target_vertices` when non-zero), then the constrained
 /// Delaunay triangulation of the boundary vertices.
+/// With `max_vertices` > 0, a metric whose estimated vertex count over the domain (integrated on
+/// the triangulation of the corners) is above it is refused before the boundary is split.
 template <typename MetricField>
 void build_initial_polygon_mesh(const std::vector<Polygon_loop_2>& loops, const MetricField& metric, double L,
-                                std::size_t target_vertices, Triangle_mesh_2& mesh)
+                                std::size_t target_vertices, Triangle_mesh_2& mesh, std::size_t max_vertices = 0)
 {
-  if(target_vertices == 0) {
+  if(target_vertices == 0 && max_vertices == 0) {
     build_mesh_from_polygon(loops, metric, L, mesh);
     return;
   }
   Triangle_mesh_2 coarse; // the corners only: the domain, to integrate the metric over
   build_mesh_from_polygon(loops, Uniform_metric_field<2>(Eigen::Matrix2d::Identity() * 1e-12), L, coarse);
+  if(target_vertices == 0) {
+    check_vertex_estimate(integrate_sqrt_det(coarse, metric, 20000) / (std::sqrt(3.) / 4. * L * L) / 2., max_vertices);
+    build_mesh_from_polygon(loops, metric, L, mesh);
+    return;
+  }
   const double s = double(target_vertices) / estimate_vertex_count(coarse, metric, L);
   build_mesh_from_polygon(loops, Scaled_metric_field<MetricField>(metric, s), L, mesh);
 }
@@ -131,6 +156,13 @@ Mesh_optimization_return_code run_optimizer(Triangle_mesh_2& mesh, const MetricF
                                             const Optimizer_options& o, std::size_t target_vertices,
                                             Optimizer_statistics* stats = nullptr)
 {
+  if(o.max_vertices > 0 && target_vertices > o.max_vertices)
+    throw Invalid_input_error("number_of_vertices " + std::to_string(target_vertices) +
+                              " is above maximum_number_of_vertices " + std::to_string(o.max_vertices));
+  // refused before the refinement allocates anything: the metric's own vertex count
+  if(target_vertices == 0 && o.refine && o.max_vertices > 0)
+    check_vertex_estimate(integrate_sqrt_det(mesh, metric, 20000) / (std::sqrt(3.) / 4. * o.target_edge_length * o.target_edge_length) / 2.,
+                          o.max_vertices);
   if(target_vertices == 0) {
     Optimizer_2<MetricField> opt(mesh, metric, o);
     const Mesh_optimization_return_code rc = opt.run();
@@ -201,7 +233,7 @@ mesh_polygon_2(const std::vector<std::vector<Eigen::Vector2d>>& loops, const Met
   const std::size_t nv = choose_parameter(get_parameter(np, internal_np::number_of_vertices), std::size_t(0));
   const internal::Optimizer_options o = internal::options_from_np(np);
   internal::Triangle_mesh_2 mesh;
-  internal::build_initial_polygon_mesh(loops, metric, o.target_edge_length, nv, mesh);
+  internal::build_initial_polygon_mesh(loops, metric, o.target_edge_length, nv, mesh, o.refine ? o.max_vertices : 0);
   const Mesh_optimization_return_code rc = internal::run_optimizer(mesh, metric, o, nv);
   internal::export_mesh(mesh, points, triangles, boundary_edges);
   return rc;

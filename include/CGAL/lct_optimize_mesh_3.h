@@ -50,6 +50,7 @@ void volume_options_from_np(const NP& np, Optimizer_options& o, Tet_options& to,
   using parameters::get_parameter;
   namespace lnp = CGAL::LCT::internal_np;
   o = options_from_np(np);
+  o.max_vertices = choose_parameter(get_parameter(np, lnp::maximum_number_of_vertices), defaults::volume_maximum_number_of_vertices);
   // calibrated: the paper's vertex density on Figs. 14 and 15 (L = 1 gives about 18% more
   // vertices, mean metric edge length 0.98-1.02); see the manual
   o.target_edge_length = choose_parameter(get_parameter(np, lnp::target_edge_length), defaults::volume_target_edge_length);
@@ -98,15 +99,20 @@ Mesh_optimization_return_code optimize_tet_mesh(Tet_mesh_3& mesh, const Volume_b
     if(stats) stats->tetrahedra = opt.tet_statistics();
     return rc;
   };
+  // a regular unit tetrahedron has volume 1/(6 sqrt 2); about 5.5 tetrahedra per vertex
+  const double L = o.target_edge_length;
+  const double n1 = integrate_sqrt_det_3(mesh, metric) * 6. * std::sqrt(2.) / 5.5 / (L * L * L);
+  if(o.max_vertices > 0 && target_vertices > o.max_vertices)
+    throw Invalid_input_error("number_of_vertices " + std::to_string(target_vertices) +
+                              " is above maximum_number_of_vertices " + std::to_string(o.max_vertices));
+  // refused before the refinement allocates anything: the metric's own vertex count
+  if(target_vertices == 0 && o.refine) check_vertex_estimate(n1, o.max_vertices);
   if(target_vertices == 0 || !o.refine) {
     Optimizer_statistics st;
     const Mesh_optimization_return_code rc = run(mesh, 1., o, st);
     if(stats) stats->optimizer = st;
     return rc;
   }
-  // a regular unit tetrahedron has volume 1/(6 sqrt 2); about 5.5 tetrahedra per vertex
-  const double L = o.target_edge_length;
-  const double n1 = integrate_sqrt_det_3(mesh, metric) * 6. * std::sqrt(2.) / 5.5 / (L * L * L);
   const double scale0 = std::pow(double(target_vertices) / std::max(1., n1), 2. / 3.);
   Optimizer_statistics st;
   const Mesh_optimization_return_code rc =

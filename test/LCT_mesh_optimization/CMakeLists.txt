@@ -14,6 +14,12 @@ if(GMSH_EXECUTABLE)
 endif()
 gtest_discover_tests(test_lct DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
+# The two tests below build programs without the sanitizers: a sanitizer build (LCT_SANITIZE)
+# leaves them to the main build
+if(LCT_SANITIZE)
+  return()
+endif()
+
 # The installed package as a user's project sees it: cmake --install into a prefix, then the
 # consumer project (consumer/) configures with find_package(LCT_mesh_optimization 1.0 CONFIG),
 # builds and runs a 2D, a surface and a volume program.

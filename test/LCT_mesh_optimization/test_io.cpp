@@ -6,13 +6,17 @@
 // Tests of CGAL/LCT/IO/{Medit,VTU,SVG}.h
 
 #include <CGAL/LCT/IO/Medit.h>
+#include <CGAL/LCT/IO/Polygon_soup.h>
 #include <CGAL/LCT/IO/SVG.h>
 #include <CGAL/LCT/IO/VTU.h>
 #include "io_test_helpers.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cstdint>
+#include <cstring>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -1031,4 +1035,136 @@ TEST(IO_SurfaceRender, Png)
     EXPECT_EQ(head, std::string("\x89PNG\r\n\x1a\n", 8));
   }
   std::remove(svg.c_str());
+}
+
+// ----------------------------------------------------------------------------------------------
+// The package's polygon-soup readers (OFF, OBJ, STL, PLY), which replaced CGAL 5.5's in the tools
+// after fuzzing found undefined behaviour in those (the first two tests are the fuzzer's inputs)
+
+namespace {
+CGAL::LCT::IO::Polygon_soup soup_of(const std::string& ext, const std::string& text)
+{
+  Temp_file f(ext);
+  f.write(text);
+  return CGAL::LCT::IO::read_polygon_soup(f.path);
+}
+std::string soup_error(const std::string& ext, const std::string& text)
+{
+  try {
+    soup_of(ext, text);
+  } catch(const CGAL::LCT::File_format_error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+const std::vector<std::vector<std::size_t>> tetra_faces = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+} // namespace
+
+TEST(IO_PolygonSoup, FuzzFindingOffHugeIndexIsAnError)
+{
+  // CGAL 5.5's File_scanner_OFF converted 3e29 to std::size_t (undefined behaviour)
+  const std::string e = soup_error(".off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 00000 3 0\n3 0 1 3\n3 0 2 300000000000000000000000000000\n 302\n");
+  EXPECT_NE(e.find(":7: expected a vertex index, found '300000000000000000000000000000'"), std::string::npos) << e;
+}
+
+TEST(IO_PolygonSoup, FuzzFindingPlyHeaderWithNulBytesIsAnError)
+{
+  // CGAL 5.5's PLY reader applied an offset to a null pointer on this header
+  std::string h = "ply\nformat ascii 1.0ee\neltnm vertex 4\nproperty float x\npbopert";
+  h += std::string(60, '\0');
+  h += "y float y\nproperty float z\xfb" "element face 4\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n";
+  const std::string e = soup_error(".ply", h);
+  EXPECT_NE(e.find(":3: unexpected 'eltnm' in the PLY header"), std::string::npos) << e;
+}
+
+TEST(IO_PolygonSoup, ReadsEachFormat)
+{
+  const auto off = soup_of(".off", "OFF\n# comment\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1 0.5 0.5 0.5\n3 0 2 1\n3 0 1 3 255 0 0\n3 1 2 3\n3 0 3 2\n");
+  ASSERT_EQ(off.points.size(), 4u);
+  EXPECT_EQ(off.faces, tetra_faces);
+  EXPECT_EQ(off.points[3][2], 1.);
+  EXPECT_EQ(soup_of(".off", "COFF 4 4 0\n0 0 0 1 1 1 1\n1 0 0 1 1 1 1\n0 1 0 1 1 1 1\n0 0 1 1 1 1 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n").faces, tetra_faces);
+  const auto obj = soup_of(".obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nvn 0 0 1\nvt 0 0\nf 1 3 2\nf 1/1 2/1 4/1\nf 2//1 3//1 4//1\nf -4 -1 -2\n");
+  EXPECT_EQ(obj.faces, tetra_faces);
+  const auto stl = soup_of(".stl", "solid t\nfacet normal 0 0 -1\nouter loop\nvertex 0 0 0\nvertex 0 1 0\nvertex 1 0 0\nendloop\nendfacet\n"
+                                   "facet normal 0 -1 0\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 0 1\nendloop\nendfacet\nendsolid t\n");
+  EXPECT_EQ(stl.points.size(), 4u); // identical points merged
+  EXPECT_EQ(stl.faces.size(), 2u);
+  EXPECT_EQ(stl.faces[1][0], stl.faces[0][0]);
+  // binary STL (header starting with "solid", as many exporters write) and binary PLY, both orders
+  const float P[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  std::string bin = "solid but binary";
+  bin.resize(80, ' ');
+  const std::uint32_t nt = 4;
+  bin.append(reinterpret_cast<const char*>(&nt), 4);
+  for(const auto& f : tetra_faces) {
+    bin.append(12, '\0');
+    for(std::size_t v : f) bin.append(reinterpret_cast<const char*>(P[v]), 12);
+    bin.append(2, '\0');
+  }
+  const auto sb = soup_of(".stl", bin);
+  EXPECT_EQ(sb.points.size(), 4u);
+  EXPECT_EQ(sb.faces.size(), 4u);
+  for(int big = 0; big < 2; ++big) {
+    std::string ply = std::string("ply\nformat ") + (big ? "binary_big_endian" : "binary_little_endian") +
+                      " 1.0\ncomment c\nelement vertex 4\nproperty double x\nproperty double y\nproperty double z\nproperty uchar flag\n"
+                      "element face 4\nproperty list uchar int vertex_indices\nend_header\n";
+    auto put = [&](const void* d, int n) {
+      std::string b(reinterpret_cast<const char*>(d), std::size_t(n));
+      if(big) std::reverse(b.begin(), b.end());
+      ply += b;
+    };
+    for(const auto& p : P) {
+      for(float c : p) { const double x = c; put(&x, 8); }
+      const unsigned char flag = 7;
+      put(&flag, 1);
+    }
+    for(const auto& f : tetra_faces) {
+      const unsigned char k = 3;
+      put(&k, 1);
+      for(std::size_t v : f) { const std::int32_t i = std::int32_t(v); put(&i, 4); }
+    }
+    const auto sp = soup_of(".ply", ply);
+    EXPECT_EQ(sp.faces, tetra_faces) << big;
+    ASSERT_EQ(sp.points.size(), 4u);
+    EXPECT_EQ(sp.points[1][0], 1.) << big;
+  }
+  const auto pa = soup_of(".ply", "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+                                  "element face 4\nproperty list uchar int vertex_index\nend_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+                                  "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n");
+  EXPECT_EQ(pa.faces, tetra_faces);
+}
+
+TEST(IO_PolygonSoup, MalformedFilesNameTheLineAndTheProblem)
+{
+  auto has = [](const std::string& e, const std::string& what) {
+    return e.find(what) != std::string::npos ? ::testing::AssertionSuccess() : ::testing::AssertionFailure() << e;
+  };
+  EXPECT_TRUE(has(soup_error(".off", "OFF\n3 1 0\n0 0 0\n1 0 0\n"), ":4: the file ends after 2 of 3 vertices"));
+  EXPECT_TRUE(has(soup_error(".off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n"), ":6: vertex index 3 out of range 0..2"));
+  EXPECT_TRUE(has(soup_error(".off", "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n"), ":4: non-finite a coordinate"));
+  EXPECT_TRUE(has(soup_error(".off", "OFF BINARY\n"), "binary OFF is not supported"));
+  EXPECT_TRUE(has(soup_error(".off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n5 0 1 2\n"), "face with 5 vertices but 3 numbers"));
+  EXPECT_TRUE(has(soup_error(".off", "OFF\n-3 1 0\n"), "negative count"));
+  EXPECT_TRUE(has(soup_error(".obj", "v 0 0 0\nv 1 0 0\nf 1 2 3\n"), ":3: vertex index 3 out of range (2 vertices so far)"));
+  EXPECT_TRUE(has(soup_error(".obj", "v 0 0\n"), ":1: a vertex needs 3 coordinates"));
+  EXPECT_TRUE(has(soup_error(".stl", "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nendloop\nendfacet\nendsolid\n"),
+                  ":7: a facet with 2 vertices (3 expected)"));
+  EXPECT_TRUE(has(soup_error(".stl", "solid t\nfacet normal 0 0 1\n"), "no endsolid"));
+  std::string shortbin(84, ' ');
+  const std::uint32_t many = 1000000000u;
+  std::memcpy(&shortbin[80], &many, 4);
+  EXPECT_TRUE(has(soup_error(".stl", shortbin), "declares 1000000000 triangles but has room for 0"));
+  EXPECT_TRUE(has(soup_error(".ply", "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\nproperty float x\nproperty float y\n"
+                                     "property float z\nend_header\n"), "the binary data ends early"));
+  EXPECT_TRUE(has(soup_error(".ply", "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\n"
+                                     "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n3 0 1 2\n"),
+                  "face 0: vertex index 2 out of range"));
+  EXPECT_TRUE(has(soup_error(".ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty quad x\n"), ":4: unknown PLY type 'quad'"));
+  EXPECT_TRUE(has(soup_error(".ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"), "no end_header"));
+  EXPECT_TRUE(has(soup_error(".ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n1\n"), "no x, y and z"));
+  EXPECT_TRUE(has(soup_error(".xyz", "1 2 3\n"), "unknown surface file extension"));
+  // an element of no property and a huge count has no data: no endless loop
+  EXPECT_EQ(soup_of(".ply", "ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\nproperty float y\nproperty float z\n"
+                            "element empty 4000000000000\nend_header\n").points.size(), 0u);
 }

@@ -1730,6 +1730,7 @@ TEST(Defaults, ManualTableMatchesHeader)
     {"geometric_tolerance", {d::surface_geometric_tolerance, d::volume_geometric_tolerance}},
     {"feature_angle", {d::feature_angle, d::feature_angle}},
     {"sliver_bound", {none, d::sliver_bound}},
+    {"maximum_number_of_vertices", {double(d::maximum_number_of_vertices), double(d::volume_maximum_number_of_vertices)}},
   };
   auto cell = [](const std::string& s) {
     const auto a = s.find_first_not_of(' '), b = s.find_last_not_of(' ');
@@ -1764,4 +1765,93 @@ TEST(Defaults, ManualTableMatchesHeader)
   const CGAL::LCT::internal::Optimizer_options onp = CGAL::LCT::internal::options_from_np(CGAL::parameters::default_values());
   EXPECT_EQ(onp.convergence, d::convergence_ratio);
   EXPECT_EQ(onp.worst_element_target, d::min_quality_target);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Hostile metrics (issue 16, item 6): a vertex count beyond maximum_number_of_vertices is refused
+// before allocation, the split pass stops at the bound, and the time limit is honoured with the
+// worst-element pass still run
+
+namespace {
+std::string thrown_by(const std::function<void()>& f)
+{
+  try {
+    f();
+  } catch(const CGAL::LCT::Invalid_input_error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+} // namespace
+
+TEST(HostileMetric_2, VertexCountAboveTheBoundIsRefusedBeforeAllocation)
+{
+  const Loops square{{P2(0, 0), P2(1, 0), P2(1, 1), P2(0, 1)}};
+  std::vector<P2> pts;
+  std::vector<std::array<int, 3>> tris;
+  CGAL::Real_timer timer;
+  timer.start();
+  // about 1e12 vertices: refused from the estimate on the triangulation of the corners, before the boundary is split
+  std::string e = thrown_by([&] { mesh_polygon_2(square, Uniform_metric_field<2>(M2::Identity() * 1e12), pts, tris); });
+  EXPECT_NE(e.find("the metric asks for about 1.15e+12 vertices over the domain, more than maximum_number_of_vertices (20000000)"),
+            std::string::npos) << e;
+  e = thrown_by([&] { mesh_polygon_2(square, Uniform_metric_field<2>(M2::Identity() * 1e150), pts, tris); });
+  EXPECT_NE(e.find("the metric asks for about 1.15e+150 vertices"), std::string::npos) << e;
+  // a metric the interior estimate misses, huge in a thin band along the boundary: the boundary
+  // split is refused (it rounded 1e10 pieces to an int, undefined behaviour, before)
+  const auto band = make_functor_metric_field<2>([](const P2& x) -> M2 { return M2::Identity() * (x.x() < 1e-9 ? 1e20 : 1.); });
+  e = thrown_by([&] { mesh_polygon_2(square, band, pts, tris); });
+  EXPECT_NE(e.find("vertices on the boundary (maximum_number_of_vertices)"), std::string::npos) << e;
+  EXPECT_LT(timer.time(), 5.); // refused, not attempted
+  // a user bound
+  e = thrown_by([&] { mesh_polygon_2(square, Uniform_metric_field<2>(M2::Identity() * 1e4), pts, tris, lct::maximum_number_of_vertices(1000)); });
+  EXPECT_NE(e.find("the metric asks for about 1.15e+04 vertices"), std::string::npos) << e;
+  e = thrown_by([&] { mesh_polygon_2(square, Uniform_metric_field<2>(M2::Identity() * 1e2), pts, tris,
+                                     lct::maximum_number_of_vertices(1000).number_of_vertices(5000)); });
+  EXPECT_NE(e.find("number_of_vertices 5000 is above maximum_number_of_vertices 1000"), std::string::npos) << e;
+  // below the bound: a mesh
+  mesh_polygon_2(square, Uniform_metric_field<2>(M2::Identity() * 1e3), pts, tris, lct::maximum_number_of_vertices(2000));
+  EXPECT_TRUE(array_mesh_is_valid(pts, tris, 1., 1));
+}
+
+TEST(HostileMetric_2, SplitPassStopsAtTheBound)
+{
+  // the entry points refuse a metric whose estimate is above the bound; the estimate can miss
+  // what varies inside the input's elements, and then the split pass is what stops the count:
+  // the driver itself (no estimate) on a metric asking for ~1e5 vertices, bound 3000
+  Grid g = make_grid(4, 0., 1);
+  const Uniform_metric_field<2> metric(M2::Identity() * 1e5);
+  Triangle_mesh_2 mesh;
+  build_mesh_from_triangles(g.pts, g.tris, {}, mesh);
+  const Optimizer_options o = options_from_np(lct::maximum_number_of_vertices(3000).number_of_iterations(30));
+  Optimizer_2<Uniform_metric_field<2>> opt(mesh, metric, o);
+  opt.run();
+  EXPECT_TRUE(opt.statistics().vertex_bound_reached);
+  EXPECT_LE(mesh.number_of_vertices(), 3000u);
+  EXPECT_GT(mesh.number_of_vertices(), 2000u);
+  std::vector<P2> pts;
+  std::vector<std::array<int, 3>> tris;
+  export_mesh(mesh, pts, tris, nullptr);
+  EXPECT_TRUE(array_mesh_is_valid(pts, tris, 1., 1));
+}
+
+TEST(HostileMetric_2, TimeLimitIsHonouredAndEndsWithTheWorstElementPass)
+{
+  // ~1e5 vertices asked of the unit square, anisotropy 1e3 (about 10 s), in 1 s: the run stops early
+  const Loops square{{P2(0, 0), P2(1, 0), P2(1, 1), P2(0, 1)}};
+  const auto metric = make_functor_metric_field<2>([](const P2& x) -> M2 {
+    const double a = 3. * x.x();
+    const Eigen::Rotation2Dd R(a);
+    return R.toRotationMatrix() * Eigen::Vector2d(3e6, 3e3).asDiagonal() * R.toRotationMatrix().transpose();
+  });
+  std::vector<P2> pts;
+  std::vector<std::array<int, 3>> tris;
+  CGAL::Real_timer timer;
+  timer.start();
+  const auto rc = mesh_polygon_2(square, metric, pts, tris, lct::time_limit(1.0));
+  const double t = timer.time();
+  EXPECT_EQ(rc, CGAL::TIME_LIMIT_REACHED);
+  std::printf("time limit 1 s: %.3f s, %zu vertices\n", t, pts.size());
+  EXPECT_LE(t, 1.1 + 0.5); // the limit covers the optimiser; building the initial mesh comes on top
+  EXPECT_TRUE(array_mesh_is_valid(pts, tris, 1., 1));
 }

@@ -781,3 +781,56 @@ TEST(Volume3_, AnEnclosedSubdomainKeepsItsInterface)
   }
   EXPECT_GT(on_interface, 50u);
 }
+
+// Hostile metrics (issue 16, item 6): refused before allocation above maximum_number_of_vertices;
+// a run stopped by time_limit still ends with its sliver pass and honours the limit
+TEST(HostileMetric_3, VertexCountAboveTheBoundIsRefusedBeforeAllocation)
+{
+  std::vector<P3> p;
+  std::vector<std::array<int, 3>> f;
+  CGAL::LCT::box_surface(P3(0, 0, 0), P3(1, 1, 1), 1, p, f);
+  CGAL::LCT::Tetrahedral_mesh_3 out;
+  auto message = [&](const M3& M, std::size_t bound) {
+    try {
+      CGAL::LCT::mesh_volume_from_surface(p, f, CGAL::LCT::Uniform_metric_field<3>(M), out,
+                                          CGAL::LCT::parameters::maximum_number_of_vertices(bound));
+    } catch(const Invalid_input_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CGAL::Real_timer timer;
+  timer.start();
+  std::string e = message(M3::Identity() * 1e12, CGAL::LCT::internal::defaults::volume_maximum_number_of_vertices);
+  EXPECT_NE(e.find("vertices over the domain, more than maximum_number_of_vertices (5000000)"), std::string::npos) << e;
+  e = message(M3::Identity() * 1e4, 10000);
+  EXPECT_NE(e.find("the metric asks for about 1.2"), std::string::npos) << e; // 1.2e+05 or so
+  EXPECT_LT(timer.time(), 5.);
+  EXPECT_EQ(message(M3::Identity() * 36., 10000), "no error");
+}
+
+TEST(HostileMetric_3, TimeLimitEndsWithTheSliverPass)
+{
+  // the same box twice: without a limit (t_full seconds), then with time_limit = t_full / 2 (the
+  // test scales with the machine and the build: about 12 times slower under the sanitizers)
+  std::vector<P3> p;
+  std::vector<std::array<int, 3>> f;
+  CGAL::LCT::box_surface(P3(0, 0, 0), P3(1, 1, 1), 2, p, f);
+  const CGAL::LCT::Uniform_metric_field<3> metric(P3(900., 100., 100.).asDiagonal().toDenseMatrix());
+  CGAL::LCT::Tetrahedral_mesh_3 full, cut;
+  CGAL::LCT::Volume_statistics sf, sc;
+  CGAL::LCT::mesh_volume_from_surface(p, f, metric, full, CGAL::LCT::parameters::default_values(), &sf);
+  const double t_full = sf.optimizer.seconds, limit = 0.5 * t_full;
+  const auto rc = CGAL::LCT::mesh_volume_from_surface(p, f, metric, cut, CGAL::LCT::parameters::time_limit(limit), &sc);
+  const auto qf = CGAL::LCT::compute_quality_report_3(full.points, full.tetrahedra, metric);
+  const auto q = CGAL::LCT::compute_quality_report_3(cut.points, cut.tetrahedra, metric);
+  std::printf("full run %.2f s: %zu vertices, slivers %zu, dihedral min %.2f; time limit %.2f s: %.2f s (post-passes %.2f), "
+              "%zu vertices, slivers %zu (before the sliver pass %zu), dihedral min %.2f\n",
+              t_full, qf.vertices, qf.slivers, qf.theta.min, limit, sc.optimizer.seconds, sc.tetrahedra.post_seconds,
+              q.vertices, q.slivers, sc.tetrahedra.slivers_before, q.theta.min);
+  EXPECT_EQ(rc, CGAL::TIME_LIMIT_REACHED);
+  EXPECT_LE(sc.optimizer.seconds, 1.1 * limit); // honoured within 10%
+  EXPECT_GT(sc.tetrahedra.post_seconds, 0.);   // the sliver pass ran ...
+  EXPECT_EQ(q.inverted, 0u);
+  EXPECT_EQ(q.slivers, 0u);                    // ... to its end
+}

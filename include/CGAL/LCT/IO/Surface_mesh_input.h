@@ -10,7 +10,7 @@
 #include <CGAL/LCT/Curvature_metric_field_3.h>
 #include <CGAL/LCT/internal/Surface_domain.h>
 #include <CGAL/LCT/Exceptions.h>
-#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/LCT/IO/Polygon_soup.h>
 
 #include <array>
 #include <fstream>
@@ -23,8 +23,8 @@ namespace IO {
 
 /*!
   \ingroup PkgLCTIO
-  Reads a triangle surface (OFF, OBJ, PLY, STL through \cgal's polygon-soup readers, or the
-  Triangles of a Medit `.mesh` or a Gmsh `.msh`) into a `Surface_mesh`-like mesh `m` (with
+  Reads a triangle surface (OFF, OBJ, PLY, STL through the package's readers `read_polygon_soup()`,
+  or the Triangles of a Medit `.mesh` or a Gmsh `.msh`) into a `Surface_mesh`-like mesh `m` (with
   `clear()`, `add_vertex`, `add_face`, `is_isolated`, `remove_vertex`, `collect_garbage`). The
   soup is validated before the conversion: non-triangle faces, indices out of range, repeated
   vertices, degenerate faces, non-manifold edges or vertices and inconsistent orientation throw
@@ -46,11 +46,10 @@ void read_triangle_surface(const std::string& file, SurfaceMesh& m)
     for(const auto& v : mm.vertices) p.emplace_back(v[0], v[1], v[2]);
     f = mm.triangles;
   } else {
-    std::vector<Point_3> pts;
-    std::vector<std::vector<std::size_t>> polys;
-    if(!CGAL::IO::read_polygon_soup(file, pts, polys) || pts.empty())
-      throw Invalid_input_error("cannot read " + file + " as a surface (OFF, OBJ, PLY, STL, .mesh or .msh)");
-    for(const auto& q : pts) p.emplace_back(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
+    const Polygon_soup soup = read_polygon_soup(file);
+    if(soup.points.empty()) throw Invalid_input_error(file + ": no vertex");
+    const auto& polys = soup.faces;
+    for(const auto& q : soup.points) p.emplace_back(q[0], q[1], q[2]);
     for(std::size_t i = 0; i < polys.size(); ++i) {
       if(polys[i].size() != 3)
         throw Invalid_input_error(file + ": face " + std::to_string(i) + " has " + std::to_string(polys[i].size()) +

@@ -57,6 +57,7 @@ struct Optimizer_options
   bool protect_constraints = false; // constrained edges are never split or collapsed
   bool freeze_border = false;       // border edges are never split (patch remeshing: shared with the rest)
   int max_regularisation_iterations = defaults::max_regularisation_iterations; // outer iterations with split/collapse
+  std::size_t max_vertices = defaults::maximum_number_of_vertices; // the split pass stops at this count; 0 = no bound
   std::function<void(const Iteration_info&)> visitor;
 };
 
@@ -68,11 +69,13 @@ struct Optimizer_statistics
   double relaxation_seconds = 0.; // time spent in relaxation sweeps (vertex updates) only
   int attempts = 1;                 // runs made by the vertex-count targeting
   double final_scale = 1.;          // metric scale the vertex-count targeting ended with
+  bool vertex_bound_reached = false; // the split pass stopped at Optimizer_options::max_vertices
   Optimizer_statistics& operator+=(const Optimizer_statistics& b)
   {
     vertex_updates += b.vertex_updates; accepted_moves += b.accepted_moves; flips += b.flips;
     splits += b.splits; collapses += b.collapses; outer_iterations += b.outer_iterations;
     relaxation_sweeps += b.relaxation_sweeps; seconds += b.seconds; relaxation_seconds += b.relaxation_seconds;
+    vertex_bound_reached = vertex_bound_reached || b.vertex_bound_reached;
     return *this;
   }
 };
@@ -113,6 +116,7 @@ typedef std::vector<std::pair<double, std::pair<int, int>>> Edge_candidates;
 ///   std::size_t flip_after_sweep()                energy flips around the vertices moved
 ///   std::size_t rescan_when_settled()             splits of a last error scan (0: none)
 ///   void post_passes()                            worst-element / sliver passes
+///   double post_pass_share() const                the share of time_limit kept for post_passes()
 ///   double total_energy() const
 template <typename Derived>
 class Alternating_driver
@@ -120,7 +124,9 @@ class Alternating_driver
 public:
   explicit Alternating_driver(const Optimizer_options& o) : m_opt(o) {}
 
-  bool time_is_up() const { return m_opt.time_limit > 0 && m_timer.time() >= m_opt.time_limit; }
+  /// the current deadline has passed: during the outer loop, time_limit less the share kept for
+  /// the post-passes; during the post-passes, time_limit
+  bool time_is_up() const { return m_deadline > 0 && m_timer.time() >= m_deadline; }
   const Optimizer_statistics& statistics() const { return m_stats; }
 
   /// the outer loop and its stop rules
@@ -128,6 +134,9 @@ public:
   {
     Derived& d = derived();
     m_timer.start();
+    // a run stopped by time_limit still ends with its quality passes (slivers, worst elements):
+    // the outer loop stops early enough to leave them their share of the time
+    m_deadline = m_opt.time_limit > 0 ? m_opt.time_limit * (1. - d.post_pass_share()) : 0.;
     d.initialise();
     const int max_outer = m_opt.max_iterations > 0 ? m_opt.max_iterations : defaults::automatic_iteration_cap;
     Mesh_optimization_return_code rc = MAX_ITERATION_NUMBER_REACHED;
@@ -159,6 +168,7 @@ public:
         break;
       }
     }
+    m_deadline = m_opt.time_limit > 0 ? m_opt.time_limit : 0.;
     d.post_passes();
     m_stats.seconds = m_timer.time();
     return rc;
@@ -236,7 +246,7 @@ public:
       d.number_of_vertex_slots(), m_opt.do_freeze, m_opt.freeze_bound, m_last_move, m_order, m_moves,
       [&d](int v) { return d.vertex_movable(v); }, [&d](int v) { return d.relax_vertex(v); },
       [&d](int v, double move) { d.vertex_relaxed(v, move); },
-      [&d](int v) -> const std::vector<int>& { return d.vertex_neighbors(v); });
+      [&d](int v) -> const std::vector<int>& { return d.vertex_neighbors(v); }, [this] { return time_is_up(); });
   }
 
   /// the vertex becomes active again in the next sweep
@@ -269,6 +279,10 @@ public:
     std::size_t n = 0;
     for(const auto& c : m_cand) {
       if(time_is_up()) break;
+      if(m_opt.max_vertices > 0 && derived().number_of_vertices() >= m_opt.max_vertices) {
+        m_stats.vertex_bound_reached = true;
+        break;
+      }
       if(derived().split_edge(c.second.first, c.second.second)) ++n;
     }
     m_stats.splits += n;
@@ -298,6 +312,7 @@ protected:
   Optimizer_options m_opt;
   Optimizer_statistics m_stats;
   Real_timer m_timer;
+  double m_deadline = 0.; // seconds, 0 = none (see time_is_up())
   std::vector<double> m_last_move, m_moves; // per vertex: the previous metric move
   std::vector<int> m_order;                 // the active vertices of the last sweep
   Edge_candidates m_cand;

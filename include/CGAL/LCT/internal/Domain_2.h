@@ -11,6 +11,7 @@
 
 #include <CGAL/LCT/internal/Triangle_mesh.h>
 #include <CGAL/LCT/internal/metric_tensors.h>
+#include <CGAL/LCT/internal/defaults.h>
 #include <CGAL/LCT/Exceptions.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -20,6 +21,7 @@
 #include <CGAL/intersections.h>
 
 #include <cmath>
+#include <limits>
 #include <list>
 #include <map>
 #include <string>
@@ -126,9 +128,11 @@ inline void validate_polygon_domain(const std::vector<Polygon_loop_2>& loops)
 template <typename MetricField>
 std::vector<std::vector<std::pair<Vec<2>, int>>>
 discretise_boundary(const std::vector<Polygon_loop_2>& loops, const MetricField& metric, double target,
-                    std::vector<Segment_2>& segments)
+                    std::vector<Segment_2>& segments,
+                    std::size_t max_vertices = defaults::maximum_number_of_vertices)
 {
   std::vector<std::vector<std::pair<Vec<2>, int>>> out; // (point, segment index of the piece starting here)
+  double total_pieces = 0.;
   for(const auto& l : loops) {
     out.emplace_back();
     for(std::size_t i = 0; i < l.size(); ++i) {
@@ -145,7 +149,12 @@ discretise_boundary(const std::vector<Polygon_loop_2>& loops, const MetricField&
         const Vec<2> e = (b - a) / nq;
         cum[k + 1] = cum[k] + std::sqrt(e.dot(M * e));
       }
-      const int pieces = std::max(1, int(std::lround(cum[nq] / target)));
+      const double want_pieces = cum[nq] / target;
+      total_pieces += std::isfinite(want_pieces) ? want_pieces : std::numeric_limits<double>::infinity();
+      if(!(total_pieces <= double(max_vertices)))
+        throw Invalid_input_error("the metric asks for more than " + std::to_string(max_vertices) +
+                                  " vertices on the boundary (maximum_number_of_vertices)");
+      const int pieces = std::max(1, int(std::lround(want_pieces)));
       out.back().push_back({a, s});
       int k = 0;
       for(int j = 1; j < pieces; ++j) {

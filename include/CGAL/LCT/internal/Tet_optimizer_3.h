@@ -232,6 +232,7 @@ public:
   }
   std::size_t rescan_when_settled() { return error_split_pass(); }
   void post_passes();
+  double post_pass_share() const { return defaults::volume_post_pass_share; }
 
   // ------------------------------------------------------------------ flips
   /// criterion for replacing tetrahedra: by energy (the paper, plus the quality guard), or, in

@@ -174,6 +174,7 @@ public:
   void begin_sweep() {}
   std::size_t flip_after_sweep() { return flip_pass(true); }
   std::size_t rescan_when_settled() { return m_geom.has_error_control() ? error_split_pass() : 0; }
+  double post_pass_share() const { return defaults::post_pass_share; }
   void post_passes()
   {
     if(m_opt.worst_element_target > 0 && !time_is_up()) worst_element_pass(m_opt.worst_element_target);

@@ -11,6 +11,8 @@
 // table of defaults (doc/LCT_mesh_optimization/defaults.md) is checked against it by the test
 // Defaults.ManualTableMatchesHeader.
 
+#include <cstddef>
+
 namespace CGAL {
 namespace LCT {
 namespace internal {
@@ -31,6 +33,11 @@ constexpr int number_of_iterations = 0;         // outer iterations, 0 = automat
 constexpr int automatic_iteration_cap = 1000;   // the cap number_of_iterations = 0 means
 constexpr int max_inner_iterations = 100;       // relax+flip sweeps per outer iteration
 constexpr int max_regularisation_iterations = 200; // outer iterations with split/collapse
+// the largest vertex count a run may reach (about 10 GB: 2D and surfaces take about 0.4 KB per
+// vertex, volumes about 2 KB); a metric whose estimate exceeds it is refused before any
+// allocation, and the split pass stops there
+constexpr std::size_t maximum_number_of_vertices = 20000000; // (volumes: volume_maximum_number_of_vertices)
+constexpr double post_pass_share = 0.1;            // of time_limit, kept for the worst-element pass (volumes below)
 
 // ---- surfaces
 constexpr double surface_geometric_tolerance = 1e-4; // relative to the bounding-box diagonal
@@ -49,6 +56,8 @@ constexpr double rho_perturbation_bound = 1.0;
 constexpr double rho_pass_min_dihedral = 20.;      // degrees
 constexpr double flip_move_bound = 0.01;           // metric move after which a star is re-flipped
 constexpr double worst_element_bound = 25.;        // degrees; 0 disables the worst-element pass
+constexpr std::size_t volume_maximum_number_of_vertices = 5000000;
+constexpr double volume_post_pass_share = 0.3;     // of time_limit, kept for the sliver and worst-element passes
 
 } // namespace defaults
 } // namespace internal

@@ -127,9 +127,11 @@ Vertex_update<D> relax_vertex(const Vec<D>& p0, const Mat<D>& M0, const std::vec
 /// (`neighbors(v)`, a vector of vertices) of the vertices that moved at least `freeze_bound`
 /// become active again. `order` receives the active vertices, `last` keeps the moves. Returns the
 /// convergence measure: the mean of the largest 1/500 moves.
-template <typename Movable, typename Relax, typename Moved, typename Neighbors>
+/// `stop()`, asked every 64 updates, ends the sweep early (the time limit).
+template <typename Movable, typename Relax, typename Moved, typename Neighbors, typename Stop>
 double relaxation_sweep(std::size_t n, bool do_freeze, double freeze_bound, std::vector<double>& last, std::vector<int>& order,
-                        std::vector<double>& moves, Movable movable, Relax relax, Moved moved, Neighbors neighbors)
+                        std::vector<double>& moves, Movable movable, Relax relax, Moved moved, Neighbors neighbors,
+                        Stop stop)
 {
   if(last.size() < n) last.resize(n, std::numeric_limits<double>::max());
   order.clear();
@@ -138,7 +140,9 @@ double relaxation_sweep(std::size_t n, bool do_freeze, double freeze_bound, std:
   std::sort(order.begin(), order.end(), [&](int x, int y) { return last[x] > last[y]; });
   moves.clear();
   std::vector<int> wake;
+  std::size_t count = 0;
   for(int v : order) {
+    if((++count & 63) == 0 && stop()) break;
     const double d = relax(v);
     last[v] = d;
     moves.push_back(d);

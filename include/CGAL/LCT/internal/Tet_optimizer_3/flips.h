@@ -102,7 +102,13 @@ std::size_t Tet_optimizer_3<MetricField>::flip_pass(Criterion c, std::vector<int
   std::size_t n = 0;
   const std::size_t cap = 50 * (m.number_of_tetrahedra() + 10);
   const auto& E = tetrahedron_edges;
+  std::size_t visited = 0;
   while(!stack.empty() && n < cap) {
+    // the time limit (a valid mesh at any point): every 256 candidates
+    if((++visited & 255) == 0 && time_is_up()) {
+      for(int x : stack) if(x < int(m_in_stack.size())) m_in_stack[x] = 0;
+      break;
+    }
     const int t = stack.back();
     stack.pop_back();
     if(t < int(m_in_stack.size())) m_in_stack[t] = 0;

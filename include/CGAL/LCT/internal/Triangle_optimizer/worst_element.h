@@ -109,6 +109,7 @@ std::size_t Triangle_optimizer<Geometry>::worst_element_pass(double q_target, in
     if(bad.empty()) break;
     std::size_t c0 = changes;
     for(int t : bad) {
+      if(time_is_up()) return changes; // the time limit (see Alternating_driver::run())
       if(!m.alive[t] || quality(t) >= q_target) continue;
       bool done = false;
       for(int i = 0; i < 3 && !done; ++i) done = quality_flip(t, i);
