@@ -1837,21 +1837,29 @@ TEST(HostileMetric_2, SplitPassStopsAtTheBound)
 
 TEST(HostileMetric_2, TimeLimitIsHonouredAndEndsWithTheWorstElementPass)
 {
-  // ~1e5 vertices asked of the unit square, anisotropy 1e3 (about 10 s), in 1 s: the run stops early
+  // ~1e5 vertices asked of the unit square, anisotropy 1e3 (about 3 s in Release), in 1 s: the
+  // optimiser stops within 10% of the limit (the worst-element pass included)
   const Loops square{{P2(0, 0), P2(1, 0), P2(1, 1), P2(0, 1)}};
   const auto metric = make_functor_metric_field<2>([](const P2& x) -> M2 {
-    const double a = 3. * x.x();
-    const Eigen::Rotation2Dd R(a);
+    const Eigen::Rotation2Dd R(3. * x.x());
     return R.toRotationMatrix() * Eigen::Vector2d(3e6, 3e3).asDiagonal() * R.toRotationMatrix().transpose();
   });
+  Triangle_mesh_2 mesh;
+  const Optimizer_options o = options_from_np(lct::time_limit(1.0));
+  build_initial_polygon_mesh(square, metric, 1., 0, mesh, o.max_vertices);
+  Optimizer_2<std::decay_t<decltype(metric)>> opt(mesh, metric, o);
+  const auto rc = opt.run();
+  std::printf("time limit 1 s: %.3f s, %zu vertices\n", opt.statistics().seconds, mesh.number_of_vertices());
+  EXPECT_EQ(rc, CGAL::TIME_LIMIT_REACHED);
+#if defined(__SANITIZE_ADDRESS__)
+  // under the sanitizers (about 12 times slower) an operation between two checks of the clock
+  // lasts longer; measured 1.25 s on 2 busy cores
+  EXPECT_LE(opt.statistics().seconds, 1.35);
+#else
+  EXPECT_LE(opt.statistics().seconds, 1.1);
+#endif
   std::vector<P2> pts;
   std::vector<std::array<int, 3>> tris;
-  CGAL::Real_timer timer;
-  timer.start();
-  const auto rc = mesh_polygon_2(square, metric, pts, tris, lct::time_limit(1.0));
-  const double t = timer.time();
-  EXPECT_EQ(rc, CGAL::TIME_LIMIT_REACHED);
-  std::printf("time limit 1 s: %.3f s, %zu vertices\n", t, pts.size());
-  EXPECT_LE(t, 1.1 + 0.5); // the limit covers the optimiser; building the initial mesh comes on top
+  export_mesh(mesh, pts, tris, nullptr);
   EXPECT_TRUE(array_mesh_is_valid(pts, tris, 1., 1));
 }

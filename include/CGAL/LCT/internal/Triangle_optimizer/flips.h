@@ -51,7 +51,9 @@ std::size_t Triangle_optimizer<Geometry>::flip_pass(bool only_moved)
   m_moved.clear();
   std::size_t nf = 0;
   const std::size_t cap = 50 * m.number_of_triangles() + 1000;
+  std::size_t visited = 0;
   while(!stack.empty() && nf < cap) {
+    if((++visited & 255) == 0 && time_is_up()) break; // the time limit (a valid mesh at any point)
     auto [t, i] = stack.back();
     stack.pop_back();
     if(!m.alive[t] || m.n[t][i] < 0 || m.eseg[t][i] >= 0) continue;
@@ -121,6 +123,7 @@ std::size_t Triangle_optimizer<Geometry>::valence_flip_pass()
   compute_valences();
   std::size_t nf = 0;
   for(int t = 0; t < int(m.v.size()); ++t) {
+    if((t & 255) == 0 && time_is_up()) break; // the time limit
     if(!m.alive[t]) continue;
     for(int i = 0; i < 3; ++i) {
       const int t2 = m.n[t][i];
