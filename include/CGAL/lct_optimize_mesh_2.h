@@ -91,6 +91,14 @@ inline void check_vertex_estimate(double est, std::size_t max_vertices)
                               std::to_string(max_vertices) + "): scale the metric down or raise the bound");
 }
 
+/// throws when a vertex target is above `max_vertices` (0: no bound)
+inline void check_vertex_target(std::size_t target_vertices, std::size_t max_vertices)
+{
+  if(max_vertices > 0 && target_vertices > max_vertices)
+    throw Invalid_input_error("number_of_vertices " + std::to_string(target_vertices) +
+                              " is above maximum_number_of_vertices " + std::to_string(max_vertices));
+}
+
 /// integral of sqrt(det M) over the working mesh (a subdivided midpoint rule per triangle)
 template <typename MetricField>
 double integrate_sqrt_det(const Triangle_mesh_2& mesh, const MetricField& metric, std::size_t samples = 200000)
@@ -119,9 +127,10 @@ double integrate_sqrt_det(const Triangle_mesh_2& mesh, const MetricField& metric
 /// Estimated number of vertices of a unit mesh for `metric` over the mesh's domain:
 /// (number of unit equilateral triangles) / 2.
 template <typename MetricField>
-double estimate_vertex_count(const Triangle_mesh_2& mesh, const MetricField& metric, double L = 1.)
+double estimate_vertex_count(const Triangle_mesh_2& mesh, const MetricField& metric, double L = 1.,
+                             std::size_t samples = 200000)
 {
-  return integrate_sqrt_det(mesh, metric) / (std::sqrt(3.) / 4. * L * L) / 2.;
+  return integrate_sqrt_det(mesh, metric, samples) / (std::sqrt(3.) / 4. * L * L) / 2.;
 }
 
 /// The paper's initial mesh of a polygonal domain: the boundary split to metric length about L
@@ -140,7 +149,7 @@ void build_initial_polygon_mesh(const std::vector<Polygon_loop_2>& loops, const 
   Triangle_mesh_2 coarse; // the corners only: the domain, to integrate the metric over
   build_mesh_from_polygon(loops, Uniform_metric_field<2>(Eigen::Matrix2d::Identity() * 1e-12), L, coarse);
   if(target_vertices == 0) {
-    check_vertex_estimate(integrate_sqrt_det(coarse, metric, 20000) / (std::sqrt(3.) / 4. * L * L) / 2., max_vertices);
+    check_vertex_estimate(estimate_vertex_count(coarse, metric, L, 20000), max_vertices);
     build_mesh_from_polygon(loops, metric, L, mesh);
     return;
   }
@@ -156,13 +165,10 @@ Mesh_optimization_return_code run_optimizer(Triangle_mesh_2& mesh, const MetricF
                                             const Optimizer_options& o, std::size_t target_vertices,
                                             Optimizer_statistics* stats = nullptr)
 {
-  if(o.max_vertices > 0 && target_vertices > o.max_vertices)
-    throw Invalid_input_error("number_of_vertices " + std::to_string(target_vertices) +
-                              " is above maximum_number_of_vertices " + std::to_string(o.max_vertices));
+  check_vertex_target(target_vertices, o.max_vertices);
   // refused before the refinement allocates anything: the metric's own vertex count
   if(target_vertices == 0 && o.refine && o.max_vertices > 0)
-    check_vertex_estimate(integrate_sqrt_det(mesh, metric, 20000) / (std::sqrt(3.) / 4. * o.target_edge_length * o.target_edge_length) / 2.,
-                          o.max_vertices);
+    check_vertex_estimate(estimate_vertex_count(mesh, metric, o.target_edge_length, 20000), o.max_vertices);
   if(target_vertices == 0) {
     Optimizer_2<MetricField> opt(mesh, metric, o);
     const Mesh_optimization_return_code rc = opt.run();

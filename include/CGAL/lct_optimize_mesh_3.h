@@ -102,9 +102,7 @@ Mesh_optimization_return_code optimize_tet_mesh(Tet_mesh_3& mesh, const Volume_b
   // a regular unit tetrahedron has volume 1/(6 sqrt 2); about 5.5 tetrahedra per vertex
   const double L = o.target_edge_length;
   const double n1 = integrate_sqrt_det_3(mesh, metric) * 6. * std::sqrt(2.) / 5.5 / (L * L * L);
-  if(o.max_vertices > 0 && target_vertices > o.max_vertices)
-    throw Invalid_input_error("number_of_vertices " + std::to_string(target_vertices) +
-                              " is above maximum_number_of_vertices " + std::to_string(o.max_vertices));
+  check_vertex_target(target_vertices, o.max_vertices);
   // refused before the refinement allocates anything: the metric's own vertex count
   if(target_vertices == 0 && o.refine) check_vertex_estimate(n1, o.max_vertices);
   if(target_vertices == 0 || !o.refine) {
