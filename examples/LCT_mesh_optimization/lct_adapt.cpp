@@ -5,6 +5,7 @@
 // references kept), and writes the new mesh, and if asked the metric and the fields on it.
 //
 //   lct_adapt --mesh m.mesh --field u.sol --complexity 2000 -o new.mesh --field-out u_new.sol
+#include "lct_tool_arguments.h"
 #include <CGAL/lct_optimize_mesh_2.h>
 #include <CGAL/lct_optimize_mesh_3.h>
 #include <CGAL/LCT/Hessian_recovery.h>
@@ -54,13 +55,7 @@ static void usage(std::ostream& os)
         "  --quiet                 no progress output;   --version   print the version and exit\n";
 }
 
-static double parse_double(const std::string& s, const std::string& opt)
-{
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if(end == s.c_str() || *end != '\0' || !std::isfinite(v)) throw Invalid_input_error(opt + ": '" + s + "' is not a number");
-  return v;
-}
+using lct_tool::parse_number;
 
 struct Options
 {
@@ -320,6 +315,11 @@ static int run_2(const Options& o, const CGAL::LCT::IO::Medit_mesh& m)
   typedef Eigen::Matrix2d M2;
   if(m.triangles.empty()) throw CGAL::LCT::File_format_error(o.mesh, 0, "no Triangles: a 2D mesh is needed");
   const std::vector<P2> p0 = points_of<2>(m);
+  {
+    // the mesh is checked (degenerate, inverted, non-manifold) before the Hessians are recovered on it
+    CGAL::LCT::internal::Triangle_mesh_2 check;
+    CGAL::LCT::internal::build_mesh_from_triangles(p0, m.triangles, {}, check);
+  }
   const auto fields = read_fields(o, 2, p0.size());
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<M2> M = build_metric<2>(o, p0, m.triangles, fields);
@@ -394,6 +394,7 @@ static int run_3(const Options& o, const CGAL::LCT::IO::Medit_mesh& m)
   typedef Eigen::Matrix3d M3;
   if(m.tetrahedra.empty()) throw CGAL::LCT::File_format_error(o.mesh, 0, "no Tetrahedra: a 3D mesh is needed");
   const std::vector<P3> p0 = points_of<3>(m);
+  CGAL::LCT::internal::validate_tetrahedra(p0, m.tetrahedra); // before the Hessians are recovered on it
   const auto fields = read_fields(o, 3, p0.size());
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<M3> M = build_metric<3>(o, p0, m.tetrahedra, fields);
@@ -451,7 +452,7 @@ int main(int argc, char** argv)
         return args[++i];
       };
       auto positive = [&](const char* what) {
-        const double v = parse_double(value(), a);
+        const double v = parse_number(value(), a);
         if(!(v > 0)) throw Invalid_input_error(a + " must be positive" + what);
         return v;
       };
@@ -464,23 +465,21 @@ int main(int argc, char** argv)
       else if(a == "--field") o.fields.push_back(value());
       else if(a == "--complexity") o.complexity = positive("");
       else if(a == "--vertices") {
-        const double v = parse_double(value(), a);
-        if(!(v >= 4) || v != std::floor(v)) throw Invalid_input_error("--vertices must be an integer >= 4");
-        o.vertices = std::size_t(v);
+        o.vertices = std::size_t(lct_tool::parse_count(value(), a, 4));
       }
       else if(a == "--error") o.error = positive("");
       else if(a == "--norm") {
-        o.norm = parse_double(value(), a);
+        o.norm = parse_number(value(), a);
         if(!(o.norm >= 1)) throw Invalid_input_error("--norm must be at least 1");
       }
       else if(a == "--hmin") o.hmin = positive("");
       else if(a == "--hmax") o.hmax = positive("");
       else if(a == "--max-anisotropy") {
-        o.anisotropy = parse_double(value(), a);
+        o.anisotropy = parse_number(value(), a);
         if(!(o.anisotropy >= 1)) throw Invalid_input_error("--max-anisotropy must be at least 1");
       }
       else if(a == "--gradation") {
-        o.gradation = parse_double(value(), a);
+        o.gradation = parse_number(value(), a);
         if(!(o.gradation > 1)) throw Invalid_input_error("--gradation must be greater than 1");
       }
       else if(a == "--time-limit") o.time_limit = positive("");

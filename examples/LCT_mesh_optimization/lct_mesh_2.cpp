@@ -2,6 +2,7 @@
 // With no argument it runs the paper's Example I and writes lct_ex1.mesh, lct_ex1.svg, lct_ex1.json.
 // Exit codes: 0 success, 1 internal failure, 2 bad input (the message names the problem).
 
+#include "lct_tool_arguments.h"
 #include <CGAL/lct_optimize_mesh_2.h>
 #include <CGAL/LCT/Uniform_metric_field.h>
 #include <CGAL/LCT/version.h>
@@ -82,13 +83,7 @@ static std::vector<double> parse_list(const std::string& s, std::size_t n, const
   return r;
 }
 
-static double parse_double(const std::string& s, const std::string& opt)
-{
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if(end == s.c_str() || *end != '\0' || !std::isfinite(v)) throw Invalid_input_error(opt + ": '" + s + "' is not a number");
-  return v;
-}
+using lct_tool::parse_number;
 
 // boundary loops from the Edges of a Medit mesh: every vertex must have exactly two edges
 static std::vector<std::vector<P2>> loops_from_edges(const CGAL::LCT::IO::Medit_mesh& m, const std::string& file)
@@ -156,27 +151,23 @@ int main(int argc, char** argv)
       else if(a == "--evaluate") { initial_file = value(); evaluate_only = true; }
       else if(a == "--metric") { metric_name = value(); metric_named = true; }
       else if(a == "--metric-tensor") metric_tensor = value();
-      else if(a == "--metric-scale") { scale = parse_double(value(), a); scale_given = true; }
+      else if(a == "--metric-scale") { scale = parse_number(value(), a); scale_given = true; }
       else if(a == "--metric-sol") sol_file = value();
       else if(a == "--metric-mesh") sol_mesh = value();
       else if(a == "--no-refine") refine = false;
       else if(a == "--vertices") {
-        const double v = parse_double(value(), a);
-        if(!(v >= 3) || v != std::floor(v)) throw Invalid_input_error("--vertices must be an integer >= 3");
-        vertices = std::size_t(v);
+        vertices = std::size_t(lct_tool::parse_count(value(), a, 3));
       }
-      else if(a == "--target-edge-length") L = parse_double(value(), a);
-      else if(a == "--edge-length-ratio") beta = parse_double(value(), a);
-      else if(a == "--quality-guard") guard = parse_double(value(), a);
+      else if(a == "--target-edge-length") L = parse_number(value(), a);
+      else if(a == "--edge-length-ratio") beta = parse_number(value(), a);
+      else if(a == "--quality-guard") guard = parse_number(value(), a);
       else if(a == "--iterations") {
-        const double v = parse_double(value(), a);
-        if(!(v >= 0) || v != std::floor(v)) throw Invalid_input_error("--iterations must be a non-negative integer");
-        iterations = int(v);
+        iterations = int(lct_tool::parse_count(value(), a, 0, 2147483647));
       }
-      else if(a == "--time-limit") time_limit = parse_double(value(), a);
-      else if(a == "--convergence") convergence = parse_double(value(), a);
-      else if(a == "--valence-flip-tolerance") valence_tol = parse_double(value(), a);
-      else if(a == "--min-quality-target") min_quality = parse_double(value(), a);
+      else if(a == "--time-limit") time_limit = parse_number(value(), a);
+      else if(a == "--convergence") convergence = parse_number(value(), a);
+      else if(a == "--valence-flip-tolerance") valence_tol = parse_number(value(), a);
+      else if(a == "--min-quality-target") min_quality = parse_number(value(), a);
       else if(a == "-o") out_mesh = value();
       else if(a == "--svg") svg = value();
       else if(a == "--png") png = value();

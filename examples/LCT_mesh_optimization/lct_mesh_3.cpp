@@ -3,6 +3,7 @@
 // refined and relaxed for the metric; or an existing tetrahedral mesh is optimised.
 // Exit codes: 0 success, 1 internal failure, 2 bad input (the message names the problem).
 
+#include "lct_tool_arguments.h"
 #include <CGAL/LCT/mesh_volume_3.h>
 #include <CGAL/LCT/version.h>
 #include <CGAL/version.h>
@@ -93,13 +94,7 @@ static std::vector<double> parse_list(const std::string& s, std::size_t n, const
   return v;
 }
 
-static double parse_number(const std::string& s, const char* what)
-{
-  char* end = nullptr;
-  const double x = std::strtod(s.c_str(), &end);
-  if(s.empty() || *end != '\0' || !std::isfinite(x)) throw Invalid_input_error(std::string(what) + ": '" + s + "' is not a number");
-  return x;
-}
+using lct_tool::parse_number;
 
 int main(int argc, char** argv)
 {
@@ -125,16 +120,16 @@ int main(int argc, char** argv)
       else if(a == "--metric-tensor") metric_tensor = next();
       else if(a == "--metric-mesh") metric_mesh = next();
       else if(a == "--metric-scale") metric_scale = parse_number(next(), "--metric-scale");
-      else if(a == "--vertices") vertices = long(parse_number(next(), "--vertices"));
+      else if(a == "--vertices") vertices = lct_tool::parse_count(next(), a, 0);
       else if(a == "--target-edge-length") target_edge_length = parse_number(next(), "--target-edge-length");
       else if(a == "--edge-length-ratio") edge_length_ratio = parse_number(next(), "--edge-length-ratio");
       else if(a == "--no-refine") refine = false;
       else if(a == "--feature-angle") feature_angle = parse_number(next(), "--feature-angle");
       else if(a == "--sliver-bound") sliver_bound = parse_number(next(), "--sliver-bound");
       else if(a == "--tolerance") tolerance = parse_number(next(), "--tolerance");
-      else if(a == "--iterations") iterations = long(parse_number(next(), "--iterations"));
+      else if(a == "--iterations") iterations = lct_tool::parse_count(next(), a, 0, 2147483647);
       else if(a == "--time-limit") time_limit = parse_number(next(), "--time-limit");
-      else if(a == "--box-divisions") box_div = long(parse_number(next(), "--box-divisions"));
+      else if(a == "--box-divisions") box_div = lct_tool::parse_count(next(), a, 1, 200);
       else if(a == "-o") out_file = next();
       else if(a == "--report") report_file = next();
       else if(a == "--metric-out") sol_file = next();

@@ -2,6 +2,7 @@
 // command line, with the curvature metric of the reference surface.
 // Exit codes: 0 success, 1 internal failure, 2 bad input (the message names the problem).
 
+#include "lct_tool_arguments.h"
 #include <CGAL/Polygon_mesh_processing/anisotropic_remeshing.h>
 #include <CGAL/LCT/version.h>
 #include <CGAL/version.h>
@@ -97,15 +98,10 @@ int main(int argc, char** argv)
         if(i + 1 >= argc) throw Invalid_input_error("option " + a + " needs a value");
         return argv[++i];
       };
-      auto number = [&](const std::string& s) {
-        char* end = nullptr;
-        const double v = std::strtod(s.c_str(), &end);
-        if(end == s.c_str() || *end != 0 || !std::isfinite(v)) throw Invalid_input_error("option " + a + ": not a number: " + s);
-        return v;
-      };
+      auto number = [&](const std::string& s) { return lct_tool::parse_number(s, a); };
       if(a == "--reference") reference_file = next();
       else if(a == "--initial") initial_file = next();
-      else if(a == "--vertices") { const double v = number(next()); if(!(v >= 4)) throw Invalid_input_error("--vertices must be >= 4"); vertices = std::size_t(v); }
+      else if(a == "--vertices") vertices = std::size_t(lct_tool::parse_count(next(), a, 4));
       else if(a == "--target-edge-length") L = number(next());
       else if(a == "--edge-length-ratio") beta = number(next());
       else if(a == "--no-refine") refine = false;
@@ -113,7 +109,7 @@ int main(int argc, char** argv)
         angle = number(next());
         if(!(angle >= 0 && angle <= 180)) throw Invalid_input_error("--feature-angle must be in [0, 180] degrees");
       }
-      else if(a == "--iterations") { const double v = number(next()); if(!(v >= 0) || v != std::floor(v)) throw Invalid_input_error("--iterations must be an integer >= 0"); iterations = int(v); }
+      else if(a == "--iterations") iterations = int(lct_tool::parse_count(next(), a, 0, 2147483647));
       else if(a == "--time-limit") time_limit = number(next());
       else if(a == "--convergence") convergence = number(next());
       else if(a == "--quality-guard") guard = number(next());
@@ -123,7 +119,7 @@ int main(int argc, char** argv)
         tol = number(next());
         if(!(tol >= 0)) throw Invalid_input_error("--tolerance must be >= 0");
       }
-      else if(a == "--smoothing") { const double v = number(next()); if(!(v >= 0) || v != std::floor(v)) throw Invalid_input_error("--smoothing must be an integer >= 0"); smoothing = int(v); }
+      else if(a == "--smoothing") smoothing = int(lct_tool::parse_count(next(), a, 0, 1000));
       else if(a == "-o") out_file = next();
       else if(a == "--report") report_file = next();
       else if(a == "--metric-out") sol_file = next();

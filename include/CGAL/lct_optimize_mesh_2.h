@@ -142,6 +142,7 @@ template <typename MetricField>
 void build_initial_polygon_mesh(const std::vector<Polygon_loop_2>& loops, const MetricField& metric, double L,
                                 std::size_t target_vertices, Triangle_mesh_2& mesh, std::size_t max_vertices = 0)
 {
+  check_vertex_target(target_vertices, max_vertices); // before the boundary is split for the scaled metric
   if(target_vertices == 0 && max_vertices == 0) {
     build_mesh_from_polygon(loops, metric, L, mesh);
     return;

@@ -1142,7 +1142,7 @@ TEST(IO_PolygonSoup, MalformedFilesNameTheLineAndTheProblem)
   };
   EXPECT_TRUE(has(soup_error(".off", "OFF\n3 1 0\n0 0 0\n1 0 0\n"), ":4: the file ends after 2 of 3 vertices"));
   EXPECT_TRUE(has(soup_error(".off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n"), ":6: vertex index 3 out of range 0..2"));
-  EXPECT_TRUE(has(soup_error(".off", "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n"), ":4: non-finite a coordinate"));
+  EXPECT_TRUE(has(soup_error(".off", "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n"), ":4: non-finite number 'nan' where a coordinate was expected"));
   EXPECT_TRUE(has(soup_error(".off", "OFF BINARY\n"), "binary OFF is not supported"));
   EXPECT_TRUE(has(soup_error(".off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n5 0 1 2\n"), "face with 5 vertices but 3 numbers"));
   EXPECT_TRUE(has(soup_error(".off", "OFF\n-3 1 0\n"), "negative count"));

@@ -1863,3 +1863,46 @@ TEST(HostileMetric_2, TimeLimitIsHonouredAndEndsWithTheWorstElementPass)
   export_mesh(mesh, pts, tris, nullptr);
   EXPECT_TRUE(array_mesh_is_valid(pts, tris, 1., 1));
 }
+
+namespace {
+/// the fuzzer's star polygon: corners at angles `ang` and radii `r` around (0.5, 0.5)
+Loops star_polygon(const std::vector<double>& ang, const std::vector<double>& r)
+{
+  Loops l(1);
+  for(std::size_t i = 0; i < ang.size(); ++i)
+    l[0].push_back(P2(0.5 + r[i] * std::cos(ang[i]), 0.5 + r[i] * std::sin(ang[i])));
+  return l;
+}
+} // namespace
+
+TEST(HostileMetric_2, ZeroWidthSpikesAndGapsAreRefused)
+{
+  // regression of the optimize_2 fuzz finding (corpus/optimize_2/zero-width-spike): three corners
+  // of a star polygon on one ray, at radii 0.31, 0.42 and 0.055, so the boundary runs out to
+  // corner 4 and back along the same line. The exact predicates do not see the fold (the corners
+  // are collinear only up to rounding); the output kept a triangle of area 0.0 there.
+  const std::vector<double> ang{0.3, 0.9, 1.5, 2.0, 2.0, 2.0, 2.9, 3.6, 4.3, 5.0, 5.7};
+  const std::vector<double> rad{0.4, 0.3, 0.45, 0.31, 0.42, 0.055, 0.35, 0.4, 0.3, 0.45, 0.38};
+  std::vector<P2> pts;
+  std::vector<std::array<int, 3>> tris;
+  const Uniform_metric_field<2> metric(M2::Identity() * 400.);
+  std::string e = thrown_by([&] { mesh_polygon_2(star_polygon(ang, rad), metric, pts, tris); });
+  EXPECT_NE(e.find("degenerate boundary: loop 0 folds back at vertex 4"), std::string::npos) << e;
+  // a hole a hair (1e-12) away from the outer boundary: a gap of zero width
+  Loops gap = unit_square();
+  gap.push_back({P2(0.3, 1e-12), P2(0.5, 0.4), P2(0.7, 0.4)});
+  e = thrown_by([&] { mesh_polygon_2(gap, metric, pts, tris); });
+  // (segment 0 or 2 of the hole: both end at the corner near the outer boundary)
+  EXPECT_NE(e.find("degenerate boundary: segment 0 of loop 0 and segment "), std::string::npos) << e;
+  EXPECT_NE(e.find(" of loop 1 are 1e-12 apart, a gap of zero width"), std::string::npos) << e;
+  // a narrow spike that is not degenerate (1e-3 rad wide), and a hole 1e-4 from the boundary: meshed
+  std::vector<double> ang2 = ang;
+  ang2[4] += 1e-3;
+  ang2[5] += 2e-3;
+  const Loops spike = star_polygon(ang2, rad);
+  mesh_polygon_2(spike, metric, pts, tris);
+  EXPECT_TRUE(array_mesh_is_valid(pts, tris, std::abs(loop_area(spike[0])), 1));
+  gap[1][0] = P2(0.3, 1e-4);
+  mesh_polygon_2(gap, metric, pts, tris);
+  EXPECT_TRUE(array_mesh_is_valid(pts, tris, 1. - std::abs(loop_area(gap[1])), 0));
+}

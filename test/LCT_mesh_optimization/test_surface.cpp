@@ -656,7 +656,8 @@ TEST(SurfaceRemeshing_, ToolRemeshesFertilitySmallAndRejectsBadFiles)
   // out-of-range numbers (issue 16, item 3): refused before any work
   for(const char* opt : {"--tolerance -1", "--feature-angle 500", "--feature-angle -3", "--smoothing 1.5", "--iterations 2.5"})
     EXPECT_EQ(run_surface_tool("--reference " + data + "fertility_small.off " + opt), 2) << opt;
-  EXPECT_EQ(run_surface_tool("--reference " + data + "block_foldovers.off"), 2); // self-intersecting
+  // self-intersecting (the messages of these and the other bad inputs: ToolErrors.EveryRowOfTheManualTableOfBadInput)
+  EXPECT_EQ(run_surface_tool("--reference " + data + "../bad_input/intersecting_tetrahedra.off"), 2);
 }
 
 TEST(SurfaceRemeshing_, PatchRemeshingKeepsTheRestAndThePatchBorder)

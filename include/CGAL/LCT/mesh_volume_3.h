@@ -17,6 +17,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/LCT/internal/Self_intersection_check.h>
 
 namespace CGAL {
 namespace LCT {
@@ -50,8 +51,7 @@ Mesh_optimization_return_code mesh_volume_from_surface(const std::vector<Eigen::
     for(const auto& f : faces) polys.push_back({std::size_t(f[0]), std::size_t(f[1]), std::size_t(f[2])});
     Surface_mesh<K::Point_3> sm;
     Polygon_mesh_processing::polygon_soup_to_polygon_mesh(pts, polys, sm);
-    if(Polygon_mesh_processing::does_self_intersect(sm))
-      throw Invalid_input_error("the boundary surface self-intersects");
+    internal::check_no_self_intersection(sm, "the boundary surface");
   }
   std::vector<Eigen::Vector3d> tp;
   std::vector<std::array<int, 4>> tt;

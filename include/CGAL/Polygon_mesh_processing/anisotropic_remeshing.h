@@ -22,6 +22,7 @@
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/LCT/internal/Self_intersection_check.h>
 #include <CGAL/Surface_mesh_simplification/edge_collapse.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/LindstromTurk_cost.h>
@@ -94,6 +95,7 @@ Mesh_optimization_return_code remesh_surface_arrays(std::vector<Vec<3>>& points,
     rc = opt.run();
     if(stats) { *stats = opt.statistics(); stats->final_scale = scaled.scale(); }
   } else if(target_vertices == 0) {
+    check_vertex_estimate(estimate_surface_vertex_count(reference, metric, o.target_edge_length), o.max_vertices);
     Surface_geometry<MetricField> geom(metric, reference, tolerance);
     geom.project_vertices = project;
     Triangle_optimizer<Surface_geometry<MetricField>> opt(m, geom, o);
@@ -223,6 +225,7 @@ Mesh_optimization_return_code remesh_surface_impl(std::vector<Eigen::Vector3d>& 
   o.freeze_border = freeze_border;
   o.protect_constraints = choose_parameter(get_parameter(np, CGAL::internal_np::protect_constraints), false);
   const std::size_t target = choose_parameter(get_parameter(np, internal_np::number_of_vertices), std::size_t(0));
+  internal::check_vertex_target(target, o.max_vertices); // before the simplification or the refinement allocates
   // the geometric error control inserts vertices: with a vertex budget it is off unless asked for
   const bool project = choose_parameter(get_parameter(np, CGAL::internal_np::do_project), true);
   // without projection the error splits could not lower the error: the error control is off
@@ -337,8 +340,7 @@ Mesh_optimization_return_code anisotropic_remeshing(const FaceRange& face_range,
   std::vector<std::array<int, 3>> all_faces;
   LCT::Curvature_metric_field_3::to_arrays(pmesh, all_points, all_faces);
   LCT::internal::validate_surface(all_points, all_faces);
-  if(CGAL::Polygon_mesh_processing::does_self_intersect(pmesh))
-    throw LCT::Invalid_input_error("anisotropic_remeshing: the surface self-intersects");
+  LCT::internal::check_no_self_intersection(pmesh, "anisotropic_remeshing: the surface");
   std::unordered_map<vd, int> id;
   {
     int k = 0;

@@ -25,7 +25,7 @@ UPDATE=0
 TARGETS=()
 while [ $# -gt 0 ]; do
   case "$1" in
-    --build) BUILD="$(cd "$2" 2>/dev/null && pwd || echo "$2")"; shift 2 ;;
+    --build) BUILD="$2"; shift 2 ;;
     --seconds) SECONDS_EACH="$2"; shift 2 ;;
     --jobs) JOBS="$2"; shift 2 ;;
     --update-corpus) UPDATE=1; shift ;;
@@ -35,6 +35,10 @@ while [ $# -gt 0 ]; do
   esac
 done
 [ ${#TARGETS[@]} -eq 0 ] && TARGETS=(medit_mesh medit_sol gmsh off obj ply stl optimize_2 optimize_3)
+# absolute: the runs below work in their own directories (a relative, not yet existing --build
+# once resolved to a path that the runs could not find)
+mkdir -p "$BUILD"
+BUILD="$(cd "$BUILD" && pwd)"
 case "$SECONDS_EACH" in ''|*[!0-9]*) echo "run_fuzzers.sh: --seconds needs a whole number" >&2; exit 2 ;; esac
 
 if [ ! -f "$BUILD/CMakeCache.txt" ]; then

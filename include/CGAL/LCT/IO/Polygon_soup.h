@@ -91,7 +91,7 @@ public:
     double v = 0.;
     const int st = Soup_numbers::parse_double(t, v);
     if(st == 0) fail(std::string("expected ") + what + ", found " + LCT::IO::internal::medit_quote(t));
-    if(st == 2) fail(std::string("non-finite ") + what + " " + LCT::IO::internal::medit_quote(t));
+    if(st == 2) fail("non-finite number " + LCT::IO::internal::medit_quote(t) + " where " + what + " was expected");
     return v;
   }
   long long integer(const std::string& t, const char* what) const

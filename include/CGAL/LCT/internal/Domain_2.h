@@ -20,7 +20,9 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #include <CGAL/intersections.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <list>
 #include <map>
@@ -72,6 +74,41 @@ inline void validate_polygon_domain(const std::vector<Polygon_loop_2>& loops)
     }
     total += std::abs(loop_area(l));
   }
+  // Near-degenerate boundaries, which the exact predicates below accept: a corner where the
+  // boundary folds back (a spike of zero width: its two edges nearly parallel and pointing the
+  // same way), or a corner within a hair of a non-adjacent segment (a gap of zero width). Their
+  // corners are kept, so the mesh would need a triangle of zero area in doubles there. "Nearly":
+  // an angle below `fold_tolerance` radians, a distance below `fold_tolerance` times the
+  // bounding-box diagonal (found by fuzzing: three corners on one ray of a star polygon).
+  const double fold_tolerance = 1e-9;
+  auto g = [](double x) { char buf[32]; std::snprintf(buf, sizeof buf, "%.3g", x); return std::string(buf); };
+  double diag = 0;
+  {
+    Vec<2> lo = loops[0][0], hi = loops[0][0];
+    for(const auto& l : loops)
+      for(const auto& p : l) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
+    diag = (hi - lo).norm();
+  }
+  for(std::size_t L = 0; L < loops.size(); ++L) {
+    const auto& l = loops[L];
+    for(std::size_t i = 0; i < l.size(); ++i) {
+      const std::size_t ip = (i + l.size() - 1) % l.size(), in = (i + 1) % l.size();
+      const Vec<2> a = l[ip] - l[i], b = l[in] - l[i];
+      const double angle = std::atan2(std::abs(a[0] * b[1] - a[1] * b[0]), a.dot(b));
+      if(angle < fold_tolerance)
+        throw Invalid_input_error("degenerate boundary: loop " + std::to_string(L) + " folds back at vertex " +
+                                  std::to_string(i) + " (its edges to vertices " + std::to_string(ip) + " and " +
+                                  std::to_string(in) + " make an angle of " + g(angle) +
+                                  " rad, a spike of zero width)");
+    }
+  }
+  const double gap_tolerance = fold_tolerance * diag;
+  auto point_segment_distance = [](const Vec<2>& p, const Vec<2>& a, const Vec<2>& b) {
+    const Vec<2> e = b - a;
+    const double t = std::clamp((p - a).dot(e) / e.squaredNorm(), 0., 1.);
+    return (p - (a + t * e)).norm();
+  };
+  auto as_vec = [](const K::Point_2& p) { return Vec<2>(p.x(), p.y()); };
   // bounding-box filtered all-pairs intersection test
   std::vector<std::size_t> order(segs.size());
   for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -80,7 +117,9 @@ inline void validate_polygon_domain(const std::vector<Polygon_loop_2>& loops)
   });
   for(std::size_t oi = 0; oi < order.size(); ++oi) {
     const S& A = segs[order[oi]];
-    const Bbox_2 ba = A.s.bbox();
+    const Bbox_2 sa = A.s.bbox();
+    const Bbox_2 ba(sa.xmin() - gap_tolerance, sa.ymin() - gap_tolerance, sa.xmax() + gap_tolerance,
+                    sa.ymax() + gap_tolerance);
     for(std::size_t oj = oi + 1; oj < order.size(); ++oj) {
       const S& B = segs[order[oj]];
       const Bbox_2 bb = B.s.bbox();
@@ -100,6 +139,15 @@ inline void validate_polygon_domain(const std::vector<Polygon_loop_2>& loops)
         throw Invalid_input_error("self-intersecting boundary: segment " + std::to_string(A.idx) + " of loop " +
                                   std::to_string(A.loop) + " intersects segment " + std::to_string(B.idx) +
                                   " of loop " + std::to_string(B.loop));
+      const Vec<2> a0 = as_vec(A.s.source()), a1 = as_vec(A.s.target());
+      const Vec<2> b0 = as_vec(B.s.source()), b1 = as_vec(B.s.target());
+      const double gap = std::min(std::min(point_segment_distance(a0, b0, b1), point_segment_distance(a1, b0, b1)),
+                                  std::min(point_segment_distance(b0, a0, a1), point_segment_distance(b1, a0, a1)));
+      if(gap < gap_tolerance)
+        throw Invalid_input_error("degenerate boundary: segment " + std::to_string(A.idx) + " of loop " +
+                                  std::to_string(A.loop) + " and segment " + std::to_string(B.idx) + " of loop " +
+                                  std::to_string(B.loop) + " are " + g(gap) +
+                                  " apart, a gap of zero width (below 1e-9 of the domain's size)");
     }
   }
   if(!(total > 0)) throw Invalid_input_error("zero-area domain");
