@@ -27,14 +27,15 @@ struct Bad_input_row
   std::string tool, what, args, message;
 };
 
-/// the text of each `code span` of a table row, in order
+/// the text of each ``code span`` of a table row, in order (double backticks: Doxygen reads a
+/// single-backtick span with a quote inside, `a 'b'`, as a quotation)
 std::vector<std::string> code_spans(const std::string& row)
 {
   std::vector<std::string> out;
-  for(std::size_t a = row.find('`'); a != std::string::npos; a = row.find('`', a + 1)) {
-    const std::size_t b = row.find('`', a + 1);
+  for(std::size_t a = row.find("``"); a != std::string::npos; a = row.find("``", a + 2)) {
+    const std::size_t b = row.find("``", a + 2);
     if(b == std::string::npos) break;
-    out.push_back(row.substr(a + 1, b - a - 1));
+    out.push_back(row.substr(a + 2, b - a - 2));
     a = b;
   }
   return out;
@@ -51,14 +52,14 @@ std::vector<Bad_input_row> manual_rows(std::string& error)
   for(int n = 1; std::getline(in, s); ++n) {
     if(s.rfind("\\subsection LCT_bad_input", 0) == 0) { inside = true; continue; }
     if(inside && (s.rfind("\\section", 0) == 0 || s.rfind("\\subsection", 0) == 0)) break;
-    if(!inside || s.rfind("| `lct_", 0) != 0) continue;
-    // | `tool` | what | `args` | `message` |
+    if(!inside || s.rfind("| ``lct_", 0) != 0) continue;
+    // | ``tool`` | what | ``args`` | ``message`` |
     std::vector<std::string> cells;
     std::stringstream ss(s.substr(1));
     for(std::string c; std::getline(ss, c, '|');) cells.push_back(c);
     const std::vector<std::string> spans = code_spans(s);
     if(cells.size() < 4 || spans.size() != 3) {
-      error = path + ":" + std::to_string(n) + ": a row needs | `tool` | what | `arguments` | `message` |";
+      error = path + ":" + std::to_string(n) + ": a row needs | ``tool`` | what | ``arguments`` | ``message`` |";
       return {};
     }
     rows.push_back({n, spans[0], cells[1], spans[1], spans[2]});
