@@ -72,13 +72,7 @@ static std::vector<double> parse_list(const std::string& s, std::size_t n, const
   std::vector<double> r;
   std::stringstream ss(s);
   std::string item;
-  while(std::getline(ss, item, ',')) {
-    char* end = nullptr;
-    const double v = std::strtod(item.c_str(), &end);
-    if(end == item.c_str() || *end != '\0' || !std::isfinite(v))
-      throw Invalid_input_error(opt + ": '" + item + "' is not a number");
-    r.push_back(v);
-  }
+  while(std::getline(ss, item, ',')) r.push_back(lct_tool::parse_number(item, opt));
   if(r.size() != n) throw Invalid_input_error(opt + " expects " + std::to_string(n) + " comma-separated numbers");
   return r;
 }

@@ -84,12 +84,7 @@ static std::vector<double> parse_list(const std::string& s, std::size_t n, const
   std::vector<double> v;
   std::stringstream ss(s);
   std::string tok;
-  while(std::getline(ss, tok, ',')) {
-    char* end = nullptr;
-    const double x = std::strtod(tok.c_str(), &end);
-    if(tok.empty() || *end != '\0' || !std::isfinite(x)) throw Invalid_input_error(std::string(what) + ": '" + tok + "' is not a number");
-    v.push_back(x);
-  }
+  while(std::getline(ss, tok, ',')) v.push_back(lct_tool::parse_number(tok, what));
   if(v.size() != n) throw Invalid_input_error(std::string(what) + " needs " + std::to_string(n) + " comma-separated numbers");
   return v;
 }
