@@ -1229,7 +1229,7 @@ Background make_background(std::mt19937& rng, int n)
   for(int j = 0; j <= n; ++j)
     for(int i = 0; i <= n; ++i) {
       Vec<2> p(2. * i / n, 1. * j / n);
-      if(i > 0 && i < n && j > 0 && j < n) p += Vec<2>(2. * J(rng) / n, J(rng) / n);
+      if(i > 0 && i < n && j > 0 && j < n) { const double dy = J(rng); p += Vec<2>(2. * J(rng) / n, dy / n); }
       b.pts.push_back(p);
       b.ten.push_back(random_spd<2>(rng, 0.1, 10.));
     }

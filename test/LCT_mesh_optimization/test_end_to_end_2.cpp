@@ -5,6 +5,7 @@
 #include <CGAL/LCT/Quality_report_2.h>
 #include <CGAL/LCT/IO/Medit.h>
 #include <gtest/gtest.h>
+#include "lct_test_tools.h"
 
 #include <cstdlib>
 #include <fstream>
@@ -96,6 +97,7 @@ TEST(EndToEnd2_, ExampleIV_vertex_target)
 
 TEST(EndToEnd2_, ExampleIII_20000_vertices)
 {
+  LCT_REQUIRE_TOOLS();
   const auto q = mesh_example("ex3", 1., 20000);
   print("ex3", q);
   EXPECT_NEAR(double(q.vertices), 20000., 0.05 * 20000.);
@@ -122,6 +124,7 @@ std::string tmp_file(const std::string& name, const std::string& content)
 
 TEST(EndToEnd2_, Tool_runs_and_writes_outputs)
 {
+  LCT_REQUIRE_TOOLS();
   const std::string out = ::testing::TempDir() + "lct_e2e_out";
   ASSERT_EQ(run_tool("--metric ex1 --metric-scale 1 -o " + out + ".mesh --svg " + out + ".svg --report " + out +
                      ".json --vtu " + out + ".vtu"), 0);
@@ -136,6 +139,7 @@ TEST(EndToEnd2_, Tool_runs_and_writes_outputs)
 
 TEST(EndToEnd2_, Tool_bad_input_exits_2)
 {
+  LCT_REQUIRE_TOOLS();
   EXPECT_EQ(run_tool("--metric nope"), 2);
   EXPECT_EQ(run_tool("--metric ex1 --metric-scale -3"), 2);
   EXPECT_EQ(run_tool("--box 1,0,0,1"), 2);
@@ -166,6 +170,7 @@ TEST(EndToEnd2_, Tool_bad_input_exits_2)
 // unit edges are 0.05 long across x and 0.2 along y.
 TEST(EndToEnd2_, Tool_constant_tensor_metric)
 {
+  LCT_REQUIRE_TOOLS();
   const std::string out = ::testing::TempDir() + "lct_e2e_tensor";
   ASSERT_EQ(run_tool("--metric-tensor 400,0,25 -o " + out + ".mesh"), 0);
   const auto m = CGAL::LCT::IO::read_medit_mesh(out + ".mesh");
@@ -192,6 +197,7 @@ TEST(EndToEnd2_, Tool_constant_tensor_metric)
 
 TEST(EndToEnd2_, Tool_interpolated_metric_from_sol)
 {
+  LCT_REQUIRE_TOOLS();
   const std::string hdr = "MeshVersionFormatted 2\nDimension 2\n";
   const std::string bg = tmp_file("bg2.mesh", hdr + "Vertices\n4\n0 0 0\n1 0 0\n1 1 0\n0 1 0\nTriangles\n2\n1 2 3 0\n1 3 4 0\nEnd\n");
   const std::string sol = tmp_file("ok.sol", "MeshVersionFormatted 2\nDimension 2\nSolAtVertices\n4\n1 3\n400 0 100\n400 0 100\n100 0 400\n100 0 400\nEnd\n");

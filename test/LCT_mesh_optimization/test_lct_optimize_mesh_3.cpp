@@ -69,7 +69,7 @@ TEST(LctOptimizeMesh3_, AfterMakeMesh3TheComplexStaysValidAndImproves)
   ASSERT_EQ(corners0, 8u);
   ASSERT_GT(edges0, 12u);
 
-  const auto rc = CGAL::lct_optimize_mesh_3(c3t3, domain, metric, CGAL::LCT::parameters::maximum_running_time(60.));
+  const auto rc = CGAL::lct_optimize_mesh_3(c3t3, domain, metric);
   EXPECT_NE(rc, CGAL::MESH_OPTIMIZATION_UNKNOWN_ERROR);
   EXPECT_TRUE(c3t3.triangulation().tds().is_valid());
   arrays(c3t3, p1, t1);
@@ -203,12 +203,12 @@ TEST(LctOptimizeMesh3_, OnADelaunayTriangulation3)
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> U(0., 1.);
   for(int i = 0; i < 8; ++i) dt.insert(K::Point_3(i & 1, (i >> 1) & 1, (i >> 2) & 1));
-  for(int i = 0; i < 300; ++i) dt.insert(K::Point_3(U(rng), U(rng), U(rng)));
-  const CGAL::LCT::Uniform_metric_field<3> metric(Eigen::Vector3d(400., 100., 100.).asDiagonal().toDenseMatrix());
+  for(int i = 0; i < 300; ++i) { const double z = U(rng), y = U(rng), x = U(rng); dt.insert(K::Point_3(x, y, z)); }
+  const CGAL::LCT::Uniform_metric_field<3> metric(Eigen::Vector3d(100., 25., 25.).asDiagonal().toDenseMatrix());
   std::size_t nb0 = 0, nb1 = 0;
   const auto q0 = check_cube_triangulation(dt, metric, nb0);
   CGAL::LCT::Volume_statistics stats;
-  const auto rc = CGAL::lct_optimize_mesh_3(dt, metric, CGAL::LCT::parameters::maximum_running_time(60.), &stats);
+  const auto rc = CGAL::lct_optimize_mesh_3(dt, metric, CGAL::LCT::parameters::default_values(), &stats);
   EXPECT_NE(rc, CGAL::MESH_OPTIMIZATION_UNKNOWN_ERROR);
   const auto q1 = check_cube_triangulation(dt, metric, nb1);
   std::printf("Delaunay_triangulation_3: %zu v (%zu on the hull), dihedral min/avg %.2f/%.2f, slivers %zu; after: %zu v (%zu), %.2f/%.2f, slivers %zu\n",
@@ -225,7 +225,7 @@ TEST(LctOptimizeMesh3_, OnADelaunayTriangulation3)
   check_cube_triangulation(dt, metric, nb1);
   // a flat triangulation is an error, not a crash
   DT flat;
-  for(int i = 0; i < 10; ++i) flat.insert(K::Point_3(U(rng), U(rng), 0.));
+  for(int i = 0; i < 10; ++i) { const double y = U(rng), x = U(rng); flat.insert(K::Point_3(x, y, 0.)); }
   EXPECT_THROW(CGAL::lct_optimize_mesh_3(flat, metric), CGAL::LCT::Invalid_input_error);
 }
 
@@ -240,7 +240,7 @@ TEST(LctOptimizeMesh3_, OnConvertToTriangulation3KeepsSubdomainsAndDropsOutsideC
   for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c) (c->subdomain_index() == 0 ? outside : inside)++;
   ASSERT_GT(inside, 0u);
   const CGAL::LCT::Uniform_metric_field<3> metric(Eigen::Vector3d(100., 25., 25.).asDiagonal().toDenseMatrix());
-  CGAL::lct_optimize_mesh_3(tr, metric, CGAL::LCT::parameters::maximum_running_time(60.));
+  CGAL::lct_optimize_mesh_3(tr, metric);
   std::size_t nb = 0;
   const auto q = check_cube_triangulation(tr, metric, nb);
   std::printf("convert_to_triangulation_3: %zu inside and %zu outside cells; after: %zu v, dihedral min/avg %.2f/%.2f, slivers %zu\n",
@@ -269,7 +269,7 @@ TEST(LctOptimizeMesh3_, OnConvertToTriangulation3KeepsSubdomainsAndDropsOutsideC
       inside_volume += CGAL::LCT::internal::signed_volume<3>({{P[0], P[1], P[2], P[3]}});
     }
     ASSERT_GT(dropped, 10u);
-    CGAL::lct_optimize_mesh_3(t2, metric, CGAL::LCT::parameters::maximum_running_time(60.));
+    CGAL::lct_optimize_mesh_3(t2, metric);
     double volume = 0.;
     for(auto c = t2.finite_cells_begin(); c != t2.finite_cells_end(); ++c) {
       EXPECT_EQ(c->subdomain_index(), 1);
@@ -376,7 +376,7 @@ TEST(LctOptimizeMesh3_, ComplexWithTwoSubdomainsKeepsItsInterface)
   const auto v0 = subdomain_volumes(m0);
   ASSERT_EQ(v0.size(), 2u);
 
-  CGAL::lct_optimize_mesh_3(c3t3, domain, metric, CGAL::LCT::parameters::maximum_running_time(60.));
+  CGAL::lct_optimize_mesh_3(c3t3, domain, metric);
   EXPECT_TRUE(c3t3.triangulation().tds().is_valid());
   const CGAL::LCT::Tetrahedral_mesh_3 m1 = CGAL::LCT::tetrahedral_mesh_of(c3t3);
   EXPECT_EQ(m1.tetrahedra.size(), c3t3.number_of_cells_in_complex());
@@ -496,7 +496,7 @@ Domain_case_result implicit_case(const std::function<double(const K::Point_3&)>&
   CGAL::LCT::Volume_statistics st;
   const auto rc = CGAL::lct_optimize_mesh_3(
     c, domain, metric,
-    CGAL::LCT::parameters::maximum_running_time(30.).geometric_tolerance(facet_distance / diag), &st);
+    CGAL::LCT::parameters::geometric_tolerance(facet_distance / diag), &st);
   EXPECT_NE(rc, CGAL::MESH_OPTIMIZATION_UNKNOWN_ERROR);
   if(sphere_boundary) {
     EXPECT_TRUE(c.triangulation().tds().is_valid());
@@ -594,7 +594,7 @@ TEST(LctOptimizeMesh3_, PolyhedralCylinderWithFeaturesBoundaryOnTheInput)
   const auto m0 = CGAL::LCT::tetrahedral_mesh_of(c3t3);
   const auto q0 = CGAL::LCT::compute_quality_report_3(m0.points, m0.tetrahedra, metric);
   CGAL::LCT::Volume_statistics st;
-  CGAL::lct_optimize_mesh_3(c3t3, domain, metric, CGAL::LCT::parameters::maximum_running_time(30.), &st);
+  CGAL::lct_optimize_mesh_3(c3t3, domain, metric, CGAL::LCT::parameters::default_values(), &st);
   EXPECT_TRUE(c3t3.triangulation().tds().is_valid());
   EXPECT_TRUE(c3t3.is_valid());
   const auto m1 = CGAL::LCT::tetrahedral_mesh_of(c3t3);

@@ -9,6 +9,7 @@
 #include "test_meshes.h"
 
 #include <gtest/gtest.h>
+#include "lct_test_tools.h"
 
 #include <cmath>
 #include <cstdio>
@@ -41,7 +42,7 @@ void square_mesh(int n, double jitter, unsigned seed, std::vector<P2>& p, std::v
   for(int j = 0; j <= n; ++j)
     for(int i = 0; i <= n; ++i) {
       P2 x(i * h, j * h);
-      if(i > 0 && i < n && j > 0 && j < n) x += jitter * h * P2(U(g), U(g));
+      if(i > 0 && i < n && j > 0 && j < n) { const double dy = U(g), dx = U(g); x += jitter * h * P2(dx, dy); }
       p.push_back(x);
     }
   auto id = [&](int i, int j) { return j * (n + 1) + i; };
@@ -65,7 +66,10 @@ void cube_mesh(int n, double jitter, unsigned seed, std::vector<P3>& p, std::vec
     for(int j = 0; j <= n; ++j)
       for(int i = 0; i <= n; ++i) {
         P3 x(i * h, j * h, k * h);
-        if(i > 0 && i < n && j > 0 && j < n && k > 0 && k < n) x += jitter * h * P3(U(g), U(g), U(g));
+        if(i > 0 && i < n && j > 0 && j < n && k > 0 && k < n) {
+          const double dz = U(g), dy = U(g), dx = U(g);
+          x += jitter * h * P3(dx, dy, dz);
+        }
         p.push_back(x);
       }
   auto id = [&](int i, int j, int k) { return (k * (n + 1) + j) * (n + 1) + i; };
@@ -552,6 +556,7 @@ void write_scalar_sol(const std::string& file, int dim, const std::vector<double
 
 TEST(Metric_LctAdapt, TwoDimensionalStepKeepsReferencesAndFollowsTheFront)
 {
+  LCT_REQUIRE_TOOLS();
   const std::string dir = ::testing::TempDir();
   const int n = 16;
   std::vector<P2> p; std::vector<std::array<int, 3>> t;
@@ -628,6 +633,7 @@ TEST(Metric_LctAdapt, TwoDimensionalStepKeepsReferencesAndFollowsTheFront)
 
 TEST(Metric_LctAdapt, VolumeStepKeepsTheBoundaryReferences)
 {
+  LCT_REQUIRE_TOOLS();
   const std::string dir = ::testing::TempDir();
   std::vector<P3> p; std::vector<std::array<int, 4>> t;
   cube_mesh(4, 0.15, 111, p, t);

@@ -131,11 +131,13 @@ TEST(Quality3_, MinDihedralEqualsTheSmallestOfTheSixAngles)
 {
   std::mt19937 rng(61);
   std::uniform_real_distribution<double> U(-1., 1.);
+  // three draws in a fixed order (that of function arguments is unspecified)
+  auto draw = [&] { const double z = U(rng), y = U(rng), x = U(rng); return P3(x, y, z); };
   for(int i = 0; i < 20000; ++i) {
     CGAL::LCT::internal::Simplex_points<3> p;
-    for(auto& q : p) q = P3(U(rng), U(rng), U(rng));
-    if(i % 4 == 1) p[3] = 0.5 * (p[0] + p[1]) + 1e-9 * P3(U(rng), U(rng), U(rng));   // a sliver
-    if(i % 4 == 2) p[3] = p[2] + 1e-7 * P3(U(rng), U(rng), U(rng));                  // a needle
+    for(auto& q : p) q = draw();
+    if(i % 4 == 1) p[3] = 0.5 * (p[0] + p[1]) + 1e-9 * draw();   // a sliver
+    if(i % 4 == 2) p[3] = p[2] + 1e-7 * draw();                  // a needle
     if(i == 3) p[3] = p[0];                                                          // degenerate
     std::array<double, 6> d;
     double rho;

@@ -8,6 +8,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <gtest/gtest.h>
+#include "lct_test_tools.h"
 #include "test_meshes.h"
 
 #include <cmath>
@@ -148,7 +149,7 @@ TEST(SurfaceRelaxer_, RelaxesAJitteredSphereOnItsReference)
   const Reference_surface ref(rp, rf);
   std::mt19937 rng(5);
   std::normal_distribution<double> g(0., 0.012);
-  for(auto& x : p) x = ref.project(x + P3(g(rng), g(rng), g(rng)));
+  for(auto& x : p) { const double dz = g(rng), dy = g(rng), dx = g(rng); x = ref.project(x + P3(dx, dy, dz)); }
   for(const auto& metric : {Uniform_3{Eigen::Matrix3d::Identity() * 400.},
                             Uniform_3{Eigen::Matrix3d::Identity() * 400. + 2000. * P3(0, 0, 1) * P3(0, 0, 1).transpose()}}) {
     Triangle_mesh<3> m;
@@ -336,7 +337,10 @@ TEST(SurfaceRemeshing_, PureRelaxationOfAnEllipsoidKeepsCountAndStaysOnTheRefere
   // the start mesh: an icosphere stretched onto the ellipsoid, jittered on it
   std::mt19937 rng(11);
   std::normal_distribution<double> g(0., 0.015);
-  for(auto& x : p) x = R.project(P3(2. * x[0], x[1], 0.5 * x[2]) + P3(g(rng), g(rng), g(rng)));
+  for(auto& x : p) {
+    const double dz = g(rng), dy = g(rng), dx = g(rng);
+    x = R.project(P3(2. * x[0], x[1], 0.5 * x[2]) + P3(dx, dy, dz));
+  }
   SMesh m = to_surface_mesh(p, f);
   std::vector<P3> q0;
   Faces f0;
@@ -615,6 +619,7 @@ int run_surface_tool(const std::string& args)
 
 TEST(SurfaceRemeshing_, ToolRemeshesFertilitySmallAndRejectsBadFiles)
 {
+  LCT_REQUIRE_TOOLS();
   const std::string data = std::string(LCT_DATA_DIR) + "/meshes/";
   const std::string out = ::testing::TempDir() + "lct_surface_tool";
   ASSERT_EQ(run_surface_tool("--reference " + data + "fertility_small.off --vertices 2000 -o " + out + ".off --report " +

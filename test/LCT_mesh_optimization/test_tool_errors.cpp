@@ -9,6 +9,7 @@
 // is tested, and a message changed in the code without the manual fails here.
 
 #include <gtest/gtest.h>
+#include "lct_test_tools.h"
 
 #include <sys/wait.h>
 
@@ -80,6 +81,7 @@ std::string with_data_dir(const std::string& args)
 
 TEST(ToolErrors, EveryRowOfTheManualTableOfBadInput)
 {
+  LCT_REQUIRE_TOOLS();
   std::string error;
   const std::vector<Bad_input_row> rows = manual_rows(error);
   ASSERT_TRUE(error.empty()) << error;

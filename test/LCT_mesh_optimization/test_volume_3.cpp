@@ -8,6 +8,7 @@
 #include <CGAL/LCT/Functor_metric_field.h>
 #include <CGAL/LCT/IO/Medit.h>
 #include <gtest/gtest.h>
+#include "lct_test_tools.h"
 #include "test_meshes.h"
 
 #include <cstdio>
@@ -46,7 +47,7 @@ Tet_grid kuhn_grid(int n, double jitter, unsigned seed)
       for(int i = 0; i <= n; ++i) {
         P3 p(i * h, j * h, k * h);
         const bool interior = i > 0 && j > 0 && k > 0 && i < n && j < n && k < n;
-        if(interior) p += jitter * h * P3(u(rng), u(rng), u(rng));
+        if(interior) { const double dz = u(rng), dy = u(rng), dx = u(rng); p += jitter * h * P3(dx, dy, dz); }
         g.pts.push_back(p);
       }
   const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
@@ -520,6 +521,7 @@ std::string slurp(const std::string& f)
 
 TEST(Volume3_, ToolMeshesABoxAndRejectsBadInput)
 {
+  LCT_REQUIRE_TOOLS();
   const std::string out = ::testing::TempDir() + "lct_mesh_3_tool";
   ASSERT_EQ(run_volume_tool("--metric fig14 --metric-scale 0.2 -o " + out + ".mesh --report " + out + ".json --metric-out " +
                             out + ".sol"), 0);
@@ -580,6 +582,7 @@ std::array<double, 3> mean_edge_extent(const CGAL::LCT::IO::Medit_mesh& mm)
 // the Euclidean edge extents.
 TEST(Volume3_, ToolMeshesWithAUniformOrAConstantTensorMetric)
 {
+  LCT_REQUIRE_TOOLS();
   const std::string out = ::testing::TempDir() + "lct_mesh_3_constant";
   ASSERT_EQ(run_volume_tool("--metric uniform --target-edge-length 0.2 -o " + out + "_u.mesh"), 0);
   const CGAL::LCT::IO::Medit_mesh u = CGAL::LCT::IO::read_medit_mesh(out + "_u.mesh");
@@ -631,7 +634,7 @@ TEST(Volume3_, InternalInterfacesStayInPlaceThroughTheWholePipeline)
   for(const Tet& t : g.tets) mesh.subdomains.push_back(subdomain_at((g.pts[t[0]] + g.pts[t[1]] + g.pts[t[2]] + g.pts[t[3]]) / 4.));
   const CGAL::LCT::Uniform_metric_field<3> metric(P3(400., 100., 100.).asDiagonal().toDenseMatrix());
   const auto q0 = CGAL::LCT::compute_quality_report_3(mesh.points, mesh.tetrahedra, metric);
-  CGAL::LCT::optimize_tetrahedral_mesh(mesh, metric, CGAL::LCT::parameters::maximum_running_time(60.));
+  CGAL::LCT::optimize_tetrahedral_mesh(mesh, metric);
   const auto q1 = CGAL::LCT::compute_quality_report_3(mesh.points, mesh.tetrahedra, metric);
   std::printf("three subdomains: %zu -> %zu vertices, dihedral min/avg %.2f/%.2f -> %.2f/%.2f, slivers %zu\n", q0.vertices,
               q1.vertices, q0.theta.min, q0.theta.avg, q1.theta.min, q1.theta.avg, q1.slivers);
@@ -700,6 +703,7 @@ TEST(Volume3_, InternalInterfacesStayInPlaceThroughTheWholePipeline)
 // the references and writes the interface triangles once, with the outer ones
 TEST(Volume3_, ToolRelaxesAMeshWithSubdomainsFromAMeditFile)
 {
+  LCT_REQUIRE_TOOLS();
   const Tet_grid g = kuhn_grid(4, 0., 1);
   CGAL::LCT::IO::Medit_mesh in;
   in.dimension = 3;
@@ -750,7 +754,7 @@ TEST(Volume3_, AnEnclosedSubdomainKeepsItsInterface)
   auto inside = [](const P3& c) { return (c.array() > 1. / 3).all() && (c.array() < 2. / 3).all(); };
   for(const Tet& t : g.tets) mesh.subdomains.push_back(inside((g.pts[t[0]] + g.pts[t[1]] + g.pts[t[2]] + g.pts[t[3]]) / 4.) ? 2 : 1);
   const CGAL::LCT::Uniform_metric_field<3> metric(P3(400., 100., 100.).asDiagonal().toDenseMatrix());
-  CGAL::LCT::optimize_tetrahedral_mesh(mesh, metric, CGAL::LCT::parameters::maximum_running_time(60.));
+  CGAL::LCT::optimize_tetrahedral_mesh(mesh, metric);
   const auto q = CGAL::LCT::compute_quality_report_3(mesh.points, mesh.tetrahedra, metric);
   EXPECT_EQ(q.inverted, 0u);
   EXPECT_EQ(q.slivers, 0u);

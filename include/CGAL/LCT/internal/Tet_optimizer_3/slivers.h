@@ -106,7 +106,10 @@ bool Tet_optimizer_3<MetricField>::perturb(int v, Criterion c)
   const int trials = c == RADIUS_EDGE ? 8 : 24;
   for(int trial = 0; trial < trials; ++trial) {
     const double r = lmin * (trial < trials / 2 ? 0.1 : 0.03);
-    Point d(g(m_rng), g(m_rng), g(m_rng));
+    // the three draws in a fixed order (the order of evaluation of function arguments is
+    // unspecified: gcc and clang gave different meshes); the one gcc used before
+    const double dz = g(m_rng), dy = g(m_rng), dx = g(m_rng);
+    Point d(dx, dy, dz);
     d = r * d.normalized();
     Point p = m.point[v] + d;
     if(m.kind[v] == TET_SURFACE || m.kind[v] == TET_CURVE) {
