@@ -11,7 +11,6 @@
 #include "io_test_helpers.h"
 
 #include <gtest/gtest.h>
-#include "lct_test_tools.h"
 
 #include <atomic>
 #include <cmath>
@@ -730,7 +729,6 @@ TEST(IO_GmshProgram, CheckAndRoundTrip)
 
 TEST(IO_GmshProgram, LctMesh2WritesAndReadsMsh)
 {
-  LCT_REQUIRE_TOOLS();
 #ifndef LCT_BIN_DIR
   GTEST_SKIP() << "LCT_BIN_DIR is not defined";
 #else
