@@ -14,3 +14,6 @@ target_compile_definitions(bench_volume PRIVATE LCT_DATA_DIR="${LCT_DATA_DIR}")
 # the 3D counterpart of the adaptive loop: interpolation error of a spherical front, ours vs TetGen
 add_executable(bench_adapt_3 bench_adapt_3.cpp)
 target_link_libraries(bench_adapt_3 PRIVATE CGAL::LCT_volume)
+# cost per vertex against mesh size (issue 15): 2D Example I from 2k to 2M vertices
+add_executable(bench_scaling bench_scaling.cpp)
+target_link_libraries(bench_scaling PRIVATE CGAL::LCT)

@@ -90,7 +90,7 @@ public:
 
   Location locate(const V3& x) const
   {
-    if(m_last_valid && x == m_last_query) return m_last;
+    if(m_last_valid && (x == m_last_query || x == m_last.point)) return m_last;
     const auto pp = m_tree->closest_point_and_primitive(pt(x));
     Location l;
     l.point = V3(pp.first.x(), pp.first.y(), pp.first.z());
@@ -104,6 +104,8 @@ public:
     v = std::max(0., std::min(1., v));
     w = std::max(0., std::min(1. - v, w));
     l.barycentric = V3(1. - v - w, v, w);
+    // the answer is also the answer for its own point: a projected position is located again at
+    // once for its metric (Surface_geometry::metric), which then costs no second query
     m_last_query = x;
     m_last = l;
     m_last_valid = true;

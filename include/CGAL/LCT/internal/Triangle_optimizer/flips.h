@@ -84,14 +84,18 @@ bool Triangle_optimizer<Geometry>::flip_acceptable(int t, int i, double tol) con
   // new triangles must be positively oriented and not degenerate
   if(!(signed_volume<2>(L1.P) > m_area_floor) || !(signed_volume<2>(L2.P) > m_area_floor)) return false;
   const Local_triangle L0 = local(t), L3 = local(t2);
-  const bool guard = m_opt.quality_guard > 0;
-  double q[4] = {1., 1., 1., 1.};
-  const double e_old = triangle_energy_quality(L0.P, L0.H, guard ? &q[0] : nullptr) +
-                       triangle_energy_quality(L3.P, L3.H, guard ? &q[1] : nullptr);
-  const double e_new = triangle_energy_quality(L1.P, L1.H, guard ? &q[2] : nullptr) +
-                       triangle_energy_quality(L2.P, L2.H, guard ? &q[3] : nullptr);
+  const double e_old = triangle_energy_quality(L0.P, L0.H, nullptr) + triangle_energy_quality(L3.P, L3.H, nullptr);
+  const double e_new = triangle_energy_quality(L1.P, L1.H, nullptr) + triangle_energy_quality(L2.P, L2.H, nullptr);
   if(!(e_new < e_old * (1. + tol))) return false;
-  if(guard && quality_guard_rejects(std::min(q[2], q[3]), std::min(q[0], q[1]), m_opt.quality_guard)) return false;
+  // the qualities only for the flips the energy accepts (most tests end above)
+  if(m_opt.quality_guard > 0) {
+    double q[4];
+    triangle_energy_quality(L0.P, L0.H, &q[0]);
+    triangle_energy_quality(L3.P, L3.H, &q[1]);
+    triangle_energy_quality(L1.P, L1.H, &q[2]);
+    triangle_energy_quality(L2.P, L2.H, &q[3]);
+    if(quality_guard_rejects(std::min(q[2], q[3]), std::min(q[0], q[1]), m_opt.quality_guard)) return false;
+  }
   const Vec<3> n0 = normal(t) + normal(t2);
   return m_geom.fold_free(m.point[a], m.point[b], m.point[d], n0) && m_geom.fold_free(m.point[d], m.point[c], m.point[a], n0);
 }
