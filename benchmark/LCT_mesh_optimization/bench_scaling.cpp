@@ -55,7 +55,7 @@ static double peak_memory_mb()
 struct Case_result
 {
   std::string label;
-  std::size_t vertices = 0, cells = 0;
+  std::size_t vertices = 0;
   double total = 0, optimizer = 0, relaxation = 0, report = 0, peak_mb = 0;
   std::size_t updates = 0;
   double quality_min = 0, quality_avg = 0; // 2D: xi
@@ -88,7 +88,6 @@ static Case_result run_2d(double scale)
   r.report = seconds_since(t1);
   r.peak_mb = peak_memory_mb();
   r.vertices = pts.size();
-  r.cells = tris.size();
   r.optimizer = st.seconds;
   r.relaxation = st.relaxation_seconds;
   r.updates = st.vertex_updates;

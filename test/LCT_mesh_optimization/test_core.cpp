@@ -22,6 +22,7 @@
 
 #include <CGAL/LCT/Quality_report_2.h>
 #include <gtest/gtest.h>
+#include "test_meshes.h"
 
 #include <algorithm>
 #include <array>
@@ -1229,7 +1230,7 @@ Background make_background(std::mt19937& rng, int n)
   for(int j = 0; j <= n; ++j)
     for(int i = 0; i <= n; ++i) {
       Vec<2> p(2. * i / n, 1. * j / n);
-      if(i > 0 && i < n && j > 0 && j < n) { const double dy = J(rng); p += Vec<2>(2. * J(rng) / n, dy / n); }
+      if(i > 0 && i < n && j > 0 && j < n) { const Vec<2> d = lct_test::random_vector<2>(J, rng); p += Vec<2>(2. * d[0] / n, d[1] / n); }
       b.pts.push_back(p);
       b.ten.push_back(random_spd<2>(rng, 0.1, 10.));
     }

@@ -16,6 +16,7 @@
 #include <CGAL/IO/File_medit.h>
 #include <CGAL/Surface_mesh.h>
 #include <gtest/gtest.h>
+#include "test_meshes.h"
 
 #include <sstream>
 
@@ -203,7 +204,7 @@ TEST(LctOptimizeMesh3_, OnADelaunayTriangulation3)
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> U(0., 1.);
   for(int i = 0; i < 8; ++i) dt.insert(K::Point_3(i & 1, (i >> 1) & 1, (i >> 2) & 1));
-  for(int i = 0; i < 300; ++i) { const double z = U(rng), y = U(rng), x = U(rng); dt.insert(K::Point_3(x, y, z)); }
+  for(int i = 0; i < 300; ++i) { const auto x = lct_test::random_vector<3>(U, rng); dt.insert(K::Point_3(x[0], x[1], x[2])); }
   const CGAL::LCT::Uniform_metric_field<3> metric(Eigen::Vector3d(100., 25., 25.).asDiagonal().toDenseMatrix());
   std::size_t nb0 = 0, nb1 = 0;
   const auto q0 = check_cube_triangulation(dt, metric, nb0);
@@ -225,7 +226,7 @@ TEST(LctOptimizeMesh3_, OnADelaunayTriangulation3)
   check_cube_triangulation(dt, metric, nb1);
   // a flat triangulation is an error, not a crash
   DT flat;
-  for(int i = 0; i < 10; ++i) { const double y = U(rng), x = U(rng); flat.insert(K::Point_3(x, y, 0.)); }
+  for(int i = 0; i < 10; ++i) { const auto x = lct_test::random_vector<2>(U, rng); flat.insert(K::Point_3(x[0], x[1], 0.)); }
   EXPECT_THROW(CGAL::lct_optimize_mesh_3(flat, metric), CGAL::LCT::Invalid_input_error);
 }
 

@@ -1,4 +1,4 @@
-// Test meshes shared by the test files (test_surface.cpp, test_volume_3.cpp).
+// Test meshes and random draws shared by the test files.
 #ifndef LCT_TEST_TEST_MESHES_H
 #define LCT_TEST_TEST_MESHES_H
 
@@ -15,6 +15,17 @@ namespace lct_test {
 
 typedef Eigen::Vector3d P3;
 typedef std::vector<std::array<int, 3>> Faces;
+
+/// D independent draws of `dist`, the last coordinate drawn first. The order of evaluation of
+/// function arguments is unspecified (`P3(U(g), U(g), U(g))` gave other meshes under clang than
+/// under gcc); this is the order gcc used, that of the meshes the tests were written on.
+template <int D, typename Distribution, typename Rng>
+Eigen::Matrix<double, D, 1> random_vector(Distribution& dist, Rng& rng)
+{
+  Eigen::Matrix<double, D, 1> v;
+  for(int i = D - 1; i >= 0; --i) v[i] = dist(rng);
+  return v;
+}
 
 /// icosahedron subdivided `levels` times, projected on the sphere of radius R (outward oriented)
 inline void icosphere(int levels, double R, std::vector<P3>& p, Faces& f)

@@ -42,7 +42,7 @@ void square_mesh(int n, double jitter, unsigned seed, std::vector<P2>& p, std::v
   for(int j = 0; j <= n; ++j)
     for(int i = 0; i <= n; ++i) {
       P2 x(i * h, j * h);
-      if(i > 0 && i < n && j > 0 && j < n) { const double dy = U(g), dx = U(g); x += jitter * h * P2(dx, dy); }
+      if(i > 0 && i < n && j > 0 && j < n) x += jitter * h * lct_test::random_vector<2>(U, g);
       p.push_back(x);
     }
   auto id = [&](int i, int j) { return j * (n + 1) + i; };
@@ -66,10 +66,7 @@ void cube_mesh(int n, double jitter, unsigned seed, std::vector<P3>& p, std::vec
     for(int j = 0; j <= n; ++j)
       for(int i = 0; i <= n; ++i) {
         P3 x(i * h, j * h, k * h);
-        if(i > 0 && i < n && j > 0 && j < n && k > 0 && k < n) {
-          const double dz = U(g), dy = U(g), dx = U(g);
-          x += jitter * h * P3(dx, dy, dz);
-        }
+        if(i > 0 && i < n && j > 0 && j < n && k > 0 && k < n) x += jitter * h * lct_test::random_vector<3>(U, g);
         p.push_back(x);
       }
   auto id = [&](int i, int j, int k) { return (k * (n + 1) + j) * (n + 1) + i; };

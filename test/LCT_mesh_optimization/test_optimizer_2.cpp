@@ -27,6 +27,7 @@
 #include <CGAL/Triangulation_2.h>
 
 #include <gtest/gtest.h>
+#include "test_meshes.h"
 
 #include <algorithm>
 #include <array>
@@ -1030,8 +1031,8 @@ Tr make_holed_cdt(bool interior_points)
     std::uniform_real_distribution<double> J(-0.1, 0.1);
     for(int i = 1; i < 8; ++i)
       for(int j = 1; j < 8; ++j) {
-        const double dy = J(rng), dx = J(rng);
-        const P2 p(0.5 * i + dx, 0.5 * j + dy);
+        const auto d = lct_test::random_vector<2>(J, rng);
+        const P2 p(0.5 * i + d[0], 0.5 * j + d[1]);
         if(p[0] > 1.3 && p[0] < 2.7 && p[1] > 1.3 && p[1] < 2.7) continue;
         cdt.insert(K::Point_2(p[0], p[1]));
       }
@@ -1176,7 +1177,7 @@ TEST(Optimizer2_Api, TriangulationsOfAPointSet)
   std::mt19937 rng(58);
   std::uniform_real_distribution<double> U(0.05, 0.95);
   std::vector<K::Point_2> pts = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.5, 0}, {1, 0.25}};
-  for(int i = 0; i < 60; ++i) { const double y = U(rng), x = U(rng); pts.emplace_back(x, y); }
+  for(int i = 0; i < 60; ++i) { const auto x = lct_test::random_vector<2>(U, rng); pts.emplace_back(x[0], x[1]); }
   const Uniform_metric_field<2> metric(M2(Eigen::Vector2d(400., 100.).asDiagonal()));
   auto on_hull = [](const K::Point_2& p) {
     return std::abs(p.x()) < 1e-12 || std::abs(p.x() - 1) < 1e-12 || std::abs(p.y()) < 1e-12 || std::abs(p.y() - 1) < 1e-12;

@@ -4,6 +4,7 @@
 #include <CGAL/LCT/Uniform_metric_field.h>
 #include <CGAL/LCT/internal/metric_tensors.h>
 #include <gtest/gtest.h>
+#include "test_meshes.h"
 
 #include <random>
 
@@ -131,8 +132,7 @@ TEST(Quality3_, MinDihedralEqualsTheSmallestOfTheSixAngles)
 {
   std::mt19937 rng(61);
   std::uniform_real_distribution<double> U(-1., 1.);
-  // three draws in a fixed order (that of function arguments is unspecified)
-  auto draw = [&] { const double z = U(rng), y = U(rng), x = U(rng); return P3(x, y, z); };
+  auto draw = [&] { return P3(lct_test::random_vector<3>(U, rng)); };
   for(int i = 0; i < 20000; ++i) {
     CGAL::LCT::internal::Simplex_points<3> p;
     for(auto& q : p) q = draw();

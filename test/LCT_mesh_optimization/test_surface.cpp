@@ -149,7 +149,7 @@ TEST(SurfaceRelaxer_, RelaxesAJitteredSphereOnItsReference)
   const Reference_surface ref(rp, rf);
   std::mt19937 rng(5);
   std::normal_distribution<double> g(0., 0.012);
-  for(auto& x : p) { const double dz = g(rng), dy = g(rng), dx = g(rng); x = ref.project(x + P3(dx, dy, dz)); }
+  for(auto& x : p) x = ref.project(x + lct_test::random_vector<3>(g, rng));
   for(const auto& metric : {Uniform_3{Eigen::Matrix3d::Identity() * 400.},
                             Uniform_3{Eigen::Matrix3d::Identity() * 400. + 2000. * P3(0, 0, 1) * P3(0, 0, 1).transpose()}}) {
     Triangle_mesh<3> m;
@@ -337,10 +337,7 @@ TEST(SurfaceRemeshing_, PureRelaxationOfAnEllipsoidKeepsCountAndStaysOnTheRefere
   // the start mesh: an icosphere stretched onto the ellipsoid, jittered on it
   std::mt19937 rng(11);
   std::normal_distribution<double> g(0., 0.015);
-  for(auto& x : p) {
-    const double dz = g(rng), dy = g(rng), dx = g(rng);
-    x = R.project(P3(2. * x[0], x[1], 0.5 * x[2]) + P3(dx, dy, dz));
-  }
+  for(auto& x : p) x = R.project(P3(2. * x[0], x[1], 0.5 * x[2]) + lct_test::random_vector<3>(g, rng));
   SMesh m = to_surface_mesh(p, f);
   std::vector<P3> q0;
   Faces f0;

@@ -47,7 +47,7 @@ Tet_grid kuhn_grid(int n, double jitter, unsigned seed)
       for(int i = 0; i <= n; ++i) {
         P3 p(i * h, j * h, k * h);
         const bool interior = i > 0 && j > 0 && k > 0 && i < n && j < n && k < n;
-        if(interior) { const double dz = u(rng), dy = u(rng), dx = u(rng); p += jitter * h * P3(dx, dy, dz); }
+        if(interior) p += jitter * h * lct_test::random_vector<3>(u, rng);
         g.pts.push_back(p);
       }
   const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};

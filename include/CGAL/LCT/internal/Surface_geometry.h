@@ -90,6 +90,8 @@ public:
 
   Location locate(const V3& x) const
   {
+    // the last answer also answers its own point: a projected position is located again at once
+    // for its metric (Surface_geometry::metric), which then costs no second query
     if(m_last_valid && (x == m_last_query || x == m_last.point)) return m_last;
     const auto pp = m_tree->closest_point_and_primitive(pt(x));
     Location l;
@@ -104,8 +106,6 @@ public:
     v = std::max(0., std::min(1., v));
     w = std::max(0., std::min(1. - v, w));
     l.barycentric = V3(1. - v - w, v, w);
-    // the answer is also the answer for its own point: a projected position is located again at
-    // once for its metric (Surface_geometry::metric), which then costs no second query
     m_last_query = x;
     m_last = l;
     m_last_valid = true;
