@@ -17,3 +17,13 @@ target_link_libraries(bench_adapt_3 PRIVATE CGAL::LCT_volume)
 # cost per vertex against mesh size (issue 15): 2D Example I from 2k to 2M vertices
 add_executable(bench_scaling bench_scaling.cpp)
 target_link_libraries(bench_scaling PRIVATE CGAL::LCT)
+# quality_spread.py: the paper examples' figures over nearby metric scales (see README.md); the
+# test only checks that the script runs the tool and summarises (two runs of two examples)
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME Benchmark.QualitySpreadScriptRuns
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/quality_spread.py --tool $<TARGET_FILE:lct_mesh_2>
+                   --runs 2 --examples ex1,ex2a --markdown)
+  set_tests_properties(Benchmark.QualitySpreadScriptRuns PROPERTIES
+    PASS_REGULAR_EXPRESSION "\\| ex2a \\| 2 \\| 0\\.[0-9]+ / " TIMEOUT 120)
+endif()

@@ -612,8 +612,11 @@ TEST(Metric_LctAdapt, TwoDimensionalStepKeepsReferencesAndFollowsTheFront)
   const auto so = CGAL::LCT::IO::read_medit_sol(dir + "adapt_uo.sol");
   ASSERT_EQ(so.n_vertices, q.size());
   double near = 0, far = 0;
+  // the transfer interpolates the P1 field of the 16 x 16 source: across the front its error
+  // reaches h^2 |u''| / 8 = 0.088^2 * 154 / 8 = 0.15 (diagonal edges h = 0.088, |u''| <= 0.77 * 200),
+  // more on the jittered triangles; a value taken from a wrong triangle would be off by up to 2
   for(std::size_t v = 0; v < q.size(); ++v) {
-    EXPECT_NEAR(so.values[v], u(q[v]), 0.15) << "vertex " << v;
+    EXPECT_NEAR(so.values[v], u(q[v]), 0.25) << "vertex " << v;
     const double d = std::abs(q[v][0] + q[v][1] - 0.8) / std::sqrt(2.);
     (d < 0.1 ? near : far) += 1;
   }

@@ -472,6 +472,82 @@ TEST(Optimizer2_Mesh, RandomOperationsKeepGridConsistent)
   }
 }
 
+// Memory order (issue 15): renumber_spatially() after random operations (dead slots, free lists)
+// keeps the mesh (the same triangles as point triples, consistent adjacency, the constrained
+// edges), the ages (triangles_by_age in the same order, re-ranked 0..n-1; a new triangle is the
+// youngest), the origins of the vertices, and puts the vertices in a spatially coherent order
+TEST(Optimizer2_Mesh, RenumberSpatiallyKeepsTheMeshItsAgesAndOrigins)
+{
+  const Grid g = make_grid(16, 0.3, 21u);
+  Triangle_mesh_2 m;
+  build_mesh_from_triangles(g.pts, g.tris, {}, m);
+  m.track_origin();
+  std::mt19937 rng(21u);
+  Op_counts c;
+  random_operations(m, rng, 800, 1, c);
+  // until the last operation was a collapse (splits reuse the slots collapses free)
+  for(int k = 0; k < 500 && m.free_vertices.empty(); ++k) random_operations(m, rng, 1, 1, c);
+  ASSERT_GT(c.collapses, 30);
+  ASSERT_FALSE(m.free_vertices.empty() || m.free_triangles.empty()) << "the test needs dead slots";
+  typedef std::array<std::array<double, 2>, 3> Key;
+  auto key = [&](int t) {
+    Key k;
+    for(int j = 0; j < 3; ++j) k[j] = {{m.point[m.v[t][j]][0], m.point[m.v[t][j]][1]}};
+    std::rotate(k.begin(), std::min_element(k.begin(), k.end()), k.end()); // same orientation, first vertex fixed
+    return k;
+  };
+  std::vector<int> by_age, buf;
+  auto ages = [&] {
+    m.triangles_by_age(by_age, buf, [](int) { return true; });
+    std::vector<Key> out;
+    for(int t : by_age) out.push_back(key(t));
+    return out;
+  };
+  const std::vector<Key> age_before = ages();
+  std::map<std::array<double, 2>, int> origin_before;
+  for(int a = 0; a < int(m.point.size()); ++a)
+    if(m.vertex_alive(a)) origin_before[{{m.point[a][0], m.point[a][1]}}] = m.origin[a];
+  const std::size_t nv = m.number_of_vertices(), nt = m.number_of_triangles();
+  auto mean_step = [&] { // the mean distance between consecutive live vertices
+    double sum = 0;
+    int prev = -1, count = 0;
+    for(int a = 0; a < int(m.point.size()); ++a)
+      if(m.vertex_alive(a)) {
+        if(prev >= 0) { sum += (m.point[a] - m.point[prev]).norm(); ++count; }
+        prev = a;
+      }
+    return sum / count;
+  };
+  const double step_before = mean_step();
+  const auto constrained_before = constrained_edges(m).size();
+  const std::vector<int> new_index = m.renumber_spatially();
+  ASSERT_TRUE(mesh_is_consistent(m));
+  EXPECT_EQ(m.point.size(), nv) << "dead vertex slots dropped";
+  EXPECT_EQ(m.v.size(), nt) << "dead triangle slots dropped";
+  EXPECT_TRUE(m.free_vertices.empty() && m.free_triangles.empty());
+  EXPECT_EQ(constrained_edges(m).size(), constrained_before);
+  EXPECT_EQ(ages(), age_before) << "the same triangles, in the same order of age";
+  for(int t = 0; t < int(m.v.size()); ++t) EXPECT_LT(m.birth[t], unsigned(nt)) << "ages re-ranked";
+  for(int a = 0; a < int(m.point.size()); ++a) {
+    const auto it = origin_before.find({{m.point[a][0], m.point[a][1]}});
+    ASSERT_NE(it, origin_before.end());
+    EXPECT_EQ(m.origin[a], it->second) << "origin follows its vertex";
+  }
+  int mapped = 0;
+  for(int x : new_index) if(x >= 0) ++mapped;
+  EXPECT_EQ(mapped, int(nv));
+  // Hilbert order: consecutive vertices are neighbours, far closer than in the order of creation
+  const double step = mean_step();
+  EXPECT_LT(step, 0.1) << "grid spacing 1/16";
+  EXPECT_LT(step, 0.5 * step_before);
+  // a triangle made now is the youngest
+  int t = 0;
+  while(m.n[t][0] < 0 || m.eseg[t][0] >= 0) ++t;
+  const int nv2 = m.split_edge(t, 0, 0.5 * (m.point[m.v[t][1]] + m.point[m.v[t][2]]), M2::Identity());
+  m.triangles_by_age(by_age, buf, [](int) { return true; });
+  EXPECT_GE(m.index_in(by_age.back(), nv2), 0);
+}
+
 TEST(Optimizer2_Mesh, RandomOperationsKeepHoledDomainConsistent)
 {
   // square with a square hole from the polygon path: Euler characteristic 0
@@ -1583,6 +1659,18 @@ TEST(Optimizer2_Params, IterationAndTimeLimits)
             CGAL::ALL_VERTICES_FROZEN);
 }
 
+// the last iteration's counts against the output: the worst-element pass after the loop may
+// collapse a few edges (each removes one vertex and one or two triangles), never split
+template <typename Log>
+void expect_counts_after_worst_element_pass(const Log& log, const Polygon_result& r)
+{
+  const std::size_t v = log.back().vertices, t = log.back().triangles;
+  ASSERT_GE(v, r.pts.size());
+  EXPECT_LE(v, r.pts.size() + 10);
+  EXPECT_GE(t, r.tris.size() + (v - r.pts.size()));
+  EXPECT_LE(t, r.tris.size() + 2 * (v - r.pts.size()));
+}
+
 TEST(Optimizer2_Params, VisitorCalledOncePerOuterIteration)
 {
   const Uniform_metric_field<2> metric(M2::Identity() * 150.);
@@ -1591,8 +1679,7 @@ TEST(Optimizer2_Params, VisitorCalledOncePerOuterIteration)
     const Polygon_result r = mesh_square(metric, lct::number_of_iterations(3).visitor(vis));
     ASSERT_EQ(vis.log->size(), 3u);
     for(int k = 0; k < 3; ++k) EXPECT_EQ((*vis.log)[k].iteration, k + 1);
-    EXPECT_EQ(vis.log->back().vertices, r.pts.size());
-    EXPECT_EQ(vis.log->back().triangles, r.tris.size());
+    expect_counts_after_worst_element_pass(*vis.log, r);
     EXPECT_GT((*vis.log)[0].splits, 0u);
     EXPECT_GT(vis.log->back().energy, 0.);
   }
@@ -1601,7 +1688,7 @@ TEST(Optimizer2_Params, VisitorCalledOncePerOuterIteration)
     const Polygon_result r = mesh_square(metric, lct::visitor(vis));
     ASSERT_FALSE(vis.log->empty());
     for(std::size_t k = 0; k < vis.log->size(); ++k) EXPECT_EQ((*vis.log)[k].iteration, int(k + 1));
-    EXPECT_EQ(vis.log->back().vertices, r.pts.size());
+    expect_counts_after_worst_element_pass(*vis.log, r);
     for(std::size_t k = 1; k < vis.log->size(); ++k) EXPECT_GE((*vis.log)[k].seconds, (*vis.log)[k - 1].seconds);
   }
   {
@@ -1658,8 +1745,10 @@ TEST(Optimizer2_Params, MinQualityTargetRaisesWorstQuality)
   const Polygon_result on = mesh_square(metric, lct::min_quality_target(0.95));
   const Quality_report_2 roff = compute_quality_report_2(off.pts, off.tris, metric);
   const Quality_report_2 ron = compute_quality_report_2(on.pts, on.tris, metric);
-  // the post-pass only moves vertices and flips: same vertex count, worst quality not lower
-  EXPECT_EQ(off.pts.size(), on.pts.size());
+  // the post-pass moves vertices, flips and collapses (never splits): at most the vertex count,
+  // worst quality not lower
+  EXPECT_LE(on.pts.size(), off.pts.size());
+  EXPECT_GE(on.pts.size() + 20, off.pts.size());
   EXPECT_GE(ron.xi.min, roff.xi.min - 1e-12);
   EXPECT_LT(roff.xi.min, 0.95);
   bool differ = off.tris != on.tris;

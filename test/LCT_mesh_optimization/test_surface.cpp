@@ -421,8 +421,12 @@ TEST(SurfaceRemeshing_, CoarseMetricWithToleranceSettlesWithinTheTolerance)
 TEST(SurfaceRemeshing_, ErrorControlFindsADentBridgedByATriangle)
 {
   using namespace CGAL::LCT::internal;
-  // the reference: the unit square, 101 x 101 vertices, a dent of depth 0.05 and width 0.015 at
-  // (0.40, 0.45), 0.08 or more from every centre and midpoint of the start mesh
+  // the reference: the unit square, 201 x 201 vertices, a dent of depth 0.05 and width 0.015 at
+  // (0.40, 0.45), 0.08 or more from every centre and midpoint of the start mesh. (On 101 x 101
+  // vertices the dent's bottom is a cone of slope 1 over one grid cell: whether the last
+  // insertion there passes the fold test depends on where the relaxation has put the vertices
+  // around it, and the final distance went from 1.2 to 2.8 tolerances with the order of the
+  // operations.)
   const P3 dent(0.40, 0.45, 0.);
   auto height = [&](double x, double y) {
     const double r2 = (x - dent[0]) * (x - dent[0]) + (y - dent[1]) * (y - dent[1]);
@@ -442,7 +446,7 @@ TEST(SurfaceRemeshing_, ErrorControlFindsADentBridgedByATriangle)
   };
   std::vector<P3> rp, p;
   Faces rf, f;
-  grid(100, rp, rf);
+  grid(200, rp, rf);
   grid(3, p, f); // vertices at thirds: no centre or midpoint within 0.05 of the dent
   const Reference_surface R(rp, rf);
   const Uniform_3 metric{9. * Eigen::Matrix3d::Identity()};

@@ -81,6 +81,7 @@ Mesh_optimization_return_code remesh_surface_arrays(std::vector<Vec<3>>& points,
 {
   Triangle_mesh<3> m;
   build_surface_mesh(points, faces, std::set<Edge_key>(features.begin(), features.end()), fixed, m);
+  if(slots) m.track_origin(); // the optimizer renumbers the vertices (memory order)
   Mesh_optimization_return_code rc;
   if(!o.refine) {
     // pure relaxation: the metric is scaled so that the mesh is a unit mesh for it (the vertex
@@ -269,8 +270,8 @@ Mesh_optimization_return_code remesh_surface_impl(std::vector<Eigen::Vector3d>& 
   if(fixed_origin) {
     fixed_origin->assign(points.size(), -1);
     for(std::size_t i = 0; i < slots.size(); ++i) {
-      const int s = slots[i]; // a fixed vertex is never removed: its slot is its start-mesh index
-      if(s < int(fixed.size()) && fixed[s]) (*fixed_origin)[i] = input_index[s];
+      const int s = slots[i]; // the start-mesh index (-1: inserted); a fixed vertex is never removed
+      if(s >= 0 && s < int(fixed.size()) && fixed[s]) (*fixed_origin)[i] = input_index[s];
     }
   }
   static_cast<internal::Optimizer_statistics&>(st) = os;

@@ -118,6 +118,9 @@ typedef std::vector<std::pair<double, std::pair<int, int>>> Edge_candidates;
 ///   void post_passes()                            worst-element / sliver passes
 ///   double post_pass_share() const                the share of time_limit kept for post_passes()
 ///   double total_energy() const
+///   std::vector<int> renumber_mesh()             memory order: per old vertex slot its new index
+///                                                (-1: dead); empty when the mesh is not renumbered
+///   bool renumbers_mesh() const                   renumber_mesh() does: the sweeps go by octaves
 template <typename Derived>
 class Alternating_driver
 {
@@ -141,11 +144,14 @@ public:
     const int max_outer = m_opt.max_iterations > 0 ? m_opt.max_iterations : defaults::automatic_iteration_cap;
     Mesh_optimization_return_code rc = MAX_ITERATION_NUMBER_REACHED;
     bool refine = m_opt.refine;
-    int quiet_iterations = 0;
+    int quiet_iterations = 0, late_rescans = 0;
     std::vector<std::size_t> counts;
     for(int it = 1; it <= max_outer; ++it) {
       std::size_t ns = 0, nc = 0;
-      if(refine) regularise(it, ns, nc, refine, quiet_iterations, counts);
+      if(refine) {
+        regularise(it, ns, nc, refine, quiet_iterations, counts);
+        renumber_if_due(it == 1, ns);
+      }
       d.after_regularisation();
       const bool topo_changed = ns + nc > 0;
       // relax + flip; while the regularisation still changes a lot, a few sweeps are enough
@@ -160,9 +166,15 @@ public:
       if(time_is_up()) { rc = TIME_LIMIT_REACHED; break; }
       const bool still = conv < m_opt.convergence || frozen;
       // the relaxation may have moved simplices beyond the geometric tolerance after this
-      // iteration's error scan: a settled run scans once more, and goes on if that splits
-      // (the quiet-iteration rule still bounds this)
-      if((!topo_changed || !refine) && still && refine && it < max_outer && d.rescan_when_settled() > 0) continue;
+      // iteration's error scan: a settled run scans once more, and goes on if that splits (the
+      // quiet-iteration rule still bounds this). After the regularisation has stopped, the
+      // relaxation alone can move simplices off the tolerance too (a vertex inserted at the
+      // bottom of a narrow dent slides up its side): up to 10 such late scans
+      if((!topo_changed || !refine) && still && m_opt.refine && (refine || late_rescans < 10) && it < max_outer &&
+         d.rescan_when_settled() > 0) {
+        if(!refine) ++late_rescans;
+        continue;
+      }
       if((!topo_changed || !refine) && still) {
         rc = frozen ? ALL_VERTICES_FROZEN : CONVERGENCE_REACHED;
         break;
@@ -201,6 +213,34 @@ public:
       const auto lo_hi = std::minmax_element(counts.end() - 10, counts.end());
       if(double(*lo_hi.second - *lo_hi.first) <= 2. + double(d.number_of_vertices()) / 200.) refine = false;
     }
+  }
+
+  /// Memory order (issue 15): the splits append vertices in the split pass's order (longest
+  /// first, all over the domain), so the arrays of a refined mesh are read at random. A refining
+  /// run renumbers the mesh spatially at its first iteration and whenever the vertices inserted
+  /// since the last renumbering exceed an eighth of the mesh. Pure relaxation (refine off, or
+  /// once the regularisation has stopped) never renumbers: its vertices keep their indices.
+  void renumber_if_due(bool first, std::size_t inserted)
+  {
+    m_inserted_since_renumbering += inserted;
+    if(!first && 8 * m_inserted_since_renumbering <= derived().number_of_vertices()) return;
+    m_inserted_since_renumbering = 0;
+    const std::vector<int> new_index = derived().renumber_mesh();
+    if(new_index.empty()) return;
+    permute_vertex_data(m_last_move, new_index, std::numeric_limits<double>::max());
+  }
+
+  /// `data` (per vertex slot) after a renumbering: data[new_index[i]] = old data[i]; slots
+  /// past the old data's size get `fill`
+  template <typename T>
+  static void permute_vertex_data(std::vector<T>& data, const std::vector<int>& new_index, const T& fill)
+  {
+    int size = 0;
+    for(int x : new_index) size = std::max(size, x + 1);
+    std::vector<T> out(size, fill);
+    for(int i = 0; i < int(new_index.size()) && i < int(data.size()); ++i)
+      if(new_index[i] >= 0) out[new_index[i]] = data[i];
+    data.swap(out);
   }
 
   /// up to `inner` relaxation sweeps, each followed by the energy flips around the moved vertices
@@ -243,7 +283,7 @@ public:
     Derived& d = derived();
     ++m_stats.relaxation_sweeps;
     return internal::relaxation_sweep(
-      d.number_of_vertex_slots(), m_opt.do_freeze, m_opt.freeze_bound, m_last_move, m_order, m_moves,
+      d.number_of_vertex_slots(), m_opt.do_freeze, m_opt.freeze_bound, m_last_move, m_order, m_moves, d.renumbers_mesh(), m_sweep_keys, m_sweep_sorted,
       [&d](int v) { return d.vertex_movable(v); }, [&d](int v) { return d.relax_vertex(v); },
       [&d](int v, double move) { d.vertex_relaxed(v, move); },
       [&d](int v) -> const std::vector<int>& { return d.vertex_neighbors(v); }, [this] { return time_is_up(); });
@@ -315,6 +355,8 @@ protected:
   double m_deadline = 0.; // seconds, 0 = none (see time_is_up())
   std::vector<double> m_last_move, m_moves; // per vertex: the previous metric move
   std::vector<int> m_order;                 // the active vertices of the last sweep
+  std::vector<int> m_sweep_keys, m_sweep_sorted; // buffers of the sweep's counting sort
+  std::size_t m_inserted_since_renumbering = 0;
   Edge_candidates m_cand;
 };
 

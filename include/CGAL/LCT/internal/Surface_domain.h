@@ -199,8 +199,9 @@ inline void build_surface_mesh(const std::vector<Vec<3>>& p, const std::vector<s
 }
 
 /// the live mesh as compact arrays; feature edges as index pairs of the output
-/// (`slots`: the working-mesh vertex of each output vertex; a vertex of the input that was never
-/// removed, a fixed one for instance, keeps its input index as its slot)
+/// (`slots`: per output vertex, its index in the mesh the optimizer started from, -1 for a vertex
+/// inserted since; tracked when `m.origin` was filled (Triangle_mesh::track_origin), else the
+/// working-mesh slot)
 inline void export_surface_mesh(const Triangle_mesh<3>& m, std::vector<Vec<3>>& pts, std::vector<std::array<int, 3>>& tris,
                                 std::vector<Edge_key>* features = nullptr, std::vector<Mat<3>>* tensors = nullptr,
                                 std::vector<int>* slots = nullptr)
@@ -215,7 +216,7 @@ inline void export_surface_mesh(const Triangle_mesh<3>& m, std::vector<Vec<3>>& 
       id[i] = int(pts.size());
       pts.push_back(m.point[i]);
       if(tensors) tensors->push_back(m.tensor[i]);
-      if(slots) slots->push_back(i);
+      if(slots) slots->push_back(m.origin.empty() ? i : m.origin[i]);
     }
   for(int t = 0; t < int(m.v.size()); ++t)
     if(m.alive[t]) tris.push_back({{id[m.v[t][0]], id[m.v[t][1]], id[m.v[t][2]]}});

@@ -233,6 +233,8 @@ public:
   std::size_t rescan_when_settled() { return error_split_pass(); }
   void post_passes();
   double post_pass_share() const { return defaults::volume_post_pass_share; }
+  std::vector<int> renumber_mesh() { return {}; } // tetrahedral meshes are not renumbered (yet)
+  bool renumbers_mesh() const { return false; }
 
   // ------------------------------------------------------------------ flips
   /// criterion for replacing tetrahedra: by energy (the paper, plus the quality guard), or, in

@@ -11,16 +11,25 @@
 // opposite v[t][i] (-1 on the domain boundary). Edges can be constrained (boundary of the domain
 // or an interior constraint); constrained edges carry the index of the input segment they lie on,
 // so that vertices on them slide along that segment and splits stay on it.
-// Deleted elements are tombstoned and recycled; indices of live elements never change.
+// Deleted elements are tombstoned and recycled; indices of live elements change only in
+// renumber_spatially(), which the driver calls between outer iterations of a refining run (memory
+// locality); `origin` follows the vertices through it.
 
 #include <CGAL/LCT/internal/core.h>
 #include <CGAL/LCT/Exceptions.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Spatial_sort_traits_adapter_2.h>
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
+#include <CGAL/Hilbert_sort_2.h>
+#include <CGAL/Hilbert_sort_3.h>
+#include <CGAL/property_map.h>
 
 #include <array>
 #include <vector>
 #include <algorithm>
 #include <string>
 #include <limits>
+#include <type_traits>
 
 namespace CGAL {
 namespace LCT {
@@ -105,6 +114,14 @@ public:
   std::vector<int> ref;
   std::vector<char> alive;
   std::vector<Curve> segments;   // constraint curves (2D: straight segments)
+  // optional (empty: not tracked): per vertex, the index it had when `origin` was filled, -1 for
+  // a vertex inserted since; renumber_spatially() keeps it with its vertex
+  std::vector<int> origin;
+  // per triangle slot: its rank in the order of creation (a slot reused by add_triangle counts as
+  // new). renumber_spatially() keeps it with its triangle and re-ranks it densely; triangles_by_age()
+  // reads it. Slots pushed without add_triangle get theirs, in slot order, on first use.
+  std::vector<unsigned> birth;
+  unsigned next_birth = 0;
 
   std::vector<int> free_vertices, free_triangles;
   std::size_t n_live_vertices = 0, n_live_triangles = 0;
@@ -146,9 +163,11 @@ public:
     if(!free_vertices.empty()) {
       i = free_vertices.back(); free_vertices.pop_back();
       point[i] = p; tensor[i] = M; kind[i] = k; seg[i] = s; vtri[i] = -1;
+      if(!origin.empty()) origin[i] = -1;
     } else {
       i = int(point.size());
       point.push_back(p); tensor.push_back(M); kind.push_back(k); seg.push_back(s); vtri.push_back(-1);
+      if(!origin.empty()) origin.push_back(-1);
     }
     ++n_live_vertices;
     return i;
@@ -156,18 +175,41 @@ public:
   int add_triangle(int a, int b, int c, int r)
   {
     int t;
+    ensure_births();
     if(!free_triangles.empty()) {
       t = free_triangles.back(); free_triangles.pop_back();
       v[t] = {{a, b, c}}; n[t] = {{-1, -1, -1}}; eseg[t] = {{-1, -1, -1}}; ref[t] = r; alive[t] = 1;
+      birth[t] = next_birth++;
     } else {
       t = int(v.size());
       v.push_back({{a, b, c}}); n.push_back({{-1, -1, -1}}); eseg.push_back({{-1, -1, -1}});
       ref.push_back(r); alive.push_back(1);
+      birth.push_back(next_birth++);
     }
     vtri[a] = vtri[b] = vtri[c] = t;
     ++n_live_triangles;
     return t;
   }
+  /// `birth` for every slot (those pushed without add_triangle: in slot order)
+  void ensure_births()
+  {
+    while(birth.size() < v.size()) birth.push_back(next_birth++);
+  }
+
+  /// the live triangles t with keep(t), oldest first (by `birth`); O(triangle slots + births
+  /// since the last renumbering), `keep` asked in slot order
+  template <typename Keep>
+  void triangles_by_age(std::vector<int>& out, std::vector<int>& buffer, Keep keep)
+  {
+    ensure_births();
+    buffer.assign(next_birth, -1);
+    for(int t = 0; t < int(v.size()); ++t)
+      if(alive[t] && keep(t)) buffer[birth[t]] = t;
+    out.clear();
+    for(int t : buffer)
+      if(t >= 0) out.push_back(t);
+  }
+
   void kill_triangle(int t) { alive[t] = 0; free_triangles.push_back(t); --n_live_triangles; }
   void kill_vertex(int i) { vtri[i] = -1; free_vertices.push_back(i); --n_live_vertices; }
 
@@ -441,6 +483,79 @@ public:
       if(!alive[t]) continue;
       for(int k = 0; k < 3; ++k) vtri[v[t][k]] = t;
     }
+  }
+
+  /// fills `origin` with the current indices (the identity on the live vertices)
+  void track_origin()
+  {
+    origin.resize(point.size());
+    for(int i = 0; i < int(point.size()); ++i) origin[i] = vertex_alive(i) ? i : -1;
+  }
+
+  /// Renumbers the mesh for memory locality: the live vertices in the Hilbert order of their
+  /// points (CGAL::hilbert_sort, median policy: graded meshes are far from uniform), the live
+  /// triangles by their smallest new vertex index (so a star is a few neighbouring slots); dead
+  /// slots are dropped. Deterministic. Returns, per old vertex slot, its new index (-1: dead).
+  /// The splits of a refinement append vertices in the order of the split pass (longest edges
+  /// first: all over the domain), so without this the arrays of a large mesh are accessed at
+  /// random (issue 15: 2D vertex updates 5x slower at 200k vertices than at 2k).
+  std::vector<int> renumber_spatially()
+  {
+    typedef CGAL::Simple_cartesian<double> K;
+    typedef std::conditional_t<N == 2, K::Point_2, K::Point_3> KP;
+    std::vector<KP> kp(point.size());
+    std::vector<int> order;
+    order.reserve(n_live_vertices);
+    for(int i = 0; i < int(point.size()); ++i)
+      if(vertex_alive(i)) {
+        if constexpr(N == 2) kp[i] = KP(point[i][0], point[i][1]);
+        else kp[i] = KP(point[i][0], point[i][1], point[i][2]);
+        order.push_back(i);
+      }
+    typedef decltype(CGAL::make_property_map(kp)) Map;
+    typedef std::conditional_t<N == 2, CGAL::Spatial_sort_traits_adapter_2<K, Map>,
+                               CGAL::Spatial_sort_traits_adapter_3<K, Map>> Traits;
+    typedef std::conditional_t<N == 2, CGAL::Hilbert_sort_2<Traits, CGAL::Hilbert_sort_median_policy>,
+                               CGAL::Hilbert_sort_3<Traits, CGAL::Hilbert_sort_median_policy>> Sort;
+    Sort(Traits(CGAL::make_property_map(kp)))(order.begin(), order.end());
+    std::vector<int> new_v(point.size(), -1);
+    for(int k = 0; k < int(order.size()); ++k) new_v[order[k]] = k;
+    // triangles: by smallest new vertex index, ties by old index (stable)
+    std::vector<std::pair<int, int>> tk;
+    tk.reserve(n_live_triangles);
+    for(int t = 0; t < int(v.size()); ++t)
+      if(alive[t]) tk.emplace_back(std::min({new_v[v[t][0]], new_v[v[t][1]], new_v[v[t][2]]}), t);
+    std::sort(tk.begin(), tk.end());
+    std::vector<int> new_t(v.size(), -1);
+    for(int k = 0; k < int(tk.size()); ++k) new_t[tk[k].second] = k;
+    auto permute = [](auto& a, const std::vector<int>& old_of_new) {
+      std::remove_reference_t<decltype(a)> b;
+      b.reserve(std::max(a.capacity(), old_of_new.size())); // the capacity is kept: the next splits do not reallocate
+      for(int o : old_of_new) b.push_back(a[o]);
+      a.swap(b);
+    };
+    std::vector<int> old_t(tk.size());
+    for(int k = 0; k < int(tk.size()); ++k) old_t[k] = tk[k].second;
+    permute(point, order); permute(tensor, order); permute(kind, order); permute(seg, order); permute(vtri, order);
+    if(!origin.empty()) permute(origin, order);
+    // the ages: kept with their triangles, then re-ranked 0 .. live triangles - 1
+    ensure_births();
+    {
+      std::vector<int> by_birth(next_birth, -1);
+      for(int t : old_t) by_birth[birth[t]] = t;
+      unsigned rank = 0;
+      for(int t : by_birth)
+        if(t >= 0) birth[t] = rank++;
+      next_birth = rank;
+    }
+    permute(birth, old_t);
+    permute(v, old_t); permute(n, old_t); permute(eseg, old_t); permute(ref, old_t); permute(alive, old_t);
+    for(int& t : vtri) t = new_t[t];
+    for(auto& tv : v) for(int& x : tv) x = new_v[x];
+    for(auto& tn : n) for(int& x : tn) if(x >= 0) x = new_t[x];
+    free_vertices.clear();
+    free_triangles.clear();
+    return new_v;
   }
 
   /// number of distinct segments incident to a vertex via constrained edges (for classification)

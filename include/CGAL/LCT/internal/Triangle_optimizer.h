@@ -175,6 +175,25 @@ public:
   std::size_t flip_after_sweep() { return flip_pass(true); }
   std::size_t rescan_when_settled() { return m_geom.has_error_control() ? error_split_pass() : 0; }
   double post_pass_share() const { return defaults::post_pass_share; }
+  bool renumbers_mesh() const { return true; }
+  std::vector<int> renumber_mesh()
+  {
+    // surfaces are not renumbered yet: renumbered, the cube of
+    // SurfaceRemeshing_.CubeKeepsItsFeaturesAndCorners ended with xi avg 0.899 instead of over 0.9
+    // (its sweeps still go by octaves, in creation order)
+    if constexpr(N != 2) return {};
+    const std::vector<int> new_index = m_mesh.renumber_spatially();
+    Base::permute_vertex_data(m_valence, new_index, 0);
+    Base::permute_vertex_data(m_open, new_index, char(0));
+    Base::permute_vertex_data(m_changed, new_index, char(1));
+    Base::permute_vertex_data(m_error_vertex, new_index, char(0));
+    std::vector<int> moved;
+    for(int a : m_moved)
+      if(a < int(new_index.size()) && new_index[a] >= 0) moved.push_back(new_index[a]);
+    m_moved.swap(moved);
+    m_tri_stamp.assign(m_mesh.v.size(), 0);
+    return new_index;
+  }
   void post_passes()
   {
     if(m_opt.worst_element_target > 0 && !time_is_up()) worst_element_pass(m_opt.worst_element_target);
@@ -215,11 +234,13 @@ public:
   bool split_edge(int a, int b);
   bool split_is_valid(int t, int i, const Point& p, const Tensor& Mp) const;
   bool collapsed_star_is_valid(int v, int other, const Point& target, const Tensor& Mt, double& q_new, const Vec<3>& n0);
-  bool try_collapse(int a, int b, const Point& target);
-  bool collapse_edge(int a, int b);
+  /// with raise_min, only when the new triangles are all better than the worst triangle changed
+  bool try_collapse(int a, int b, const Point& target, bool raise_min = false);
+  bool collapse_edge(int a, int b, bool raise_min = false);
 
   // ------------------------------------------------------------------ error control (Triangle_optimizer/error_control.h)
   std::size_t error_split_pass();
+  bool error_fallback_split(int t, std::vector<char>& touched);
   bool error_edge_split(int t, int i, const Point& p);
   bool error_face_split(int t, const Point& p);
   /// the vertices inserted by the error control are never removed by the metric collapses: a
@@ -248,6 +269,7 @@ protected:
   int m_stamp = 0;
   std::vector<std::pair<int, int>> m_flip_stack;
   std::vector<int> m_star, m_star2, m_nbrs, m_nbrs2;
+  std::vector<int> m_age_order, m_age_buffer; // the valence pass's triangles, oldest first
 };
 
 /// the 2D driver: Triangle_optimizer over the planar adapter

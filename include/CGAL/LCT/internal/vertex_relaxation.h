@@ -16,8 +16,10 @@
 #include <CGAL/LCT/internal/metric_tensors.h>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -122,22 +124,44 @@ Vertex_update<D> relax_vertex(const Vec<D>& p0, const Mat<D>& M0, const std::vec
 
 /// One relaxation sweep of a driver (the triangle and the tetrahedral optimizers share it): the
 /// active vertices among 0 .. n-1 (`movable(v)` and, with freezing, a previous metric move of at
-/// least `freeze_bound`) in decreasing order of their previous move, each updated by `relax(v)`,
+/// least `freeze_bound`) in decreasing order of their previous move (by octaves with
+/// `by_octaves`), each updated by `relax(v)`,
 /// which returns its metric move, then shown to `moved(v, move)`; with freezing, the neighbours
 /// (`neighbors(v)`, a vector of vertices) of the vertices that moved at least `freeze_bound`
-/// become active again. `order` receives the active vertices, `last` keeps the moves. Returns the
-/// convergence measure: the mean of the largest 1/500 moves.
+/// become active again. `order` receives the active vertices, `last` keeps the moves (`keys` and
+/// `sorted` are buffers). Returns the convergence measure: the mean of the largest 1/500 moves.
 /// `stop()`, asked every 64 updates, ends the sweep early (the time limit).
 template <typename Movable, typename Relax, typename Moved, typename Neighbors, typename Stop>
 double relaxation_sweep(std::size_t n, bool do_freeze, double freeze_bound, std::vector<double>& last, std::vector<int>& order,
-                        std::vector<double>& moves, Movable movable, Relax relax, Moved moved, Neighbors neighbors,
-                        Stop stop)
+                        std::vector<double>& moves, bool by_octaves, std::vector<int>& keys, std::vector<int>& sorted, Movable movable,
+                        Relax relax, Moved moved, Neighbors neighbors, Stop stop)
 {
   if(last.size() < n) last.resize(n, std::numeric_limits<double>::max());
   order.clear();
   for(int v = 0; v < int(n); ++v)
     if(movable(v) && (!do_freeze || last[v] >= freeze_bound)) order.push_back(v);
-  std::sort(order.begin(), order.end(), [&](int x, int y) { return last[x] > last[y]; });
+  // decreasing previous move, by octaves: within a factor of 2 the vertices go in index order,
+  // which after the spatial renumbering (Triangle_mesh::renumber_spatially) is memory order; an
+  // exact sort visits a large mesh at random (issue 15). A counting sort: O(n) per sweep.
+  // Without `by_octaves` (meshes that are not renumbered), the exact order.
+  if(!by_octaves)
+    std::sort(order.begin(), order.end(), [&](int x, int y) { return last[x] > last[y]; });
+  else {
+    constexpr int n_buckets = 130; // octaves 2^-64 .. 2^63 (clamped), then the never-moved vertices
+    auto bucket = [&](int x) {
+      const double m = last[x];
+      if(m >= std::numeric_limits<double>::max()) return 0;
+      const int e = m > 0 ? std::max(-64, std::min(63, int(std::ilogb(m)))) : -64;
+      return 64 - e; // 1 .. 128: larger moves first
+    };
+    int start[n_buckets + 1] = {0};
+    keys.resize(order.size());
+    for(std::size_t k = 0; k < order.size(); ++k) { keys[k] = bucket(order[k]); ++start[keys[k] + 1]; }
+    for(int b = 0; b < n_buckets; ++b) start[b + 1] += start[b];
+    sorted.resize(order.size());
+    for(std::size_t k = 0; k < order.size(); ++k) sorted[start[keys[k]]++] = order[k];
+    order.swap(sorted);
+  }
   moves.clear();
   std::vector<int> wake;
   std::size_t count = 0;

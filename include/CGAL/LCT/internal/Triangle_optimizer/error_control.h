@@ -83,13 +83,17 @@ std::size_t Triangle_optimizer<Geometry>::error_split_pass()
         if(m.eseg[t][u.edge] >= 0) continue; // a feature edge: its own chord test above
         t2 = m.n[t][u.edge];
         if(t2 >= 0 && touched[t2]) continue;
-        if(!error_edge_split(t, u.edge, u.point)) continue;
-        touched[t] = 1;
-        if(t2 >= 0) touched[t2] = 1;
-        ++ns;
+        if(error_edge_split(t, u.edge, u.point)) {
+          touched[t] = 1;
+          if(t2 >= 0) touched[t2] = 1;
+          ++ns;
+        } else if(error_fallback_split(t, touched)) {
+          touched[t] = 1;
+          ++ns;
+        }
       } else {
         touched[t] = 1;
-        if(error_face_split(t, u.point)) ++ns;
+        if(error_face_split(t, u.point) || error_fallback_split(t, touched)) ++ns;
       }
       // the changed triangles (the new vertex's star) are not split again in this pass
       touched.resize(m.v.size(), 1);
@@ -101,6 +105,33 @@ std::size_t Triangle_optimizer<Geometry>::error_split_pass()
   }
   m_stats.splits += ns;
   return ns;
+}
+
+/// When the reference point farthest from triangle t cannot be inserted (a new triangle would
+/// fold: the point is at the bottom of a narrow dent the triangle bridges), t's longest side that
+/// is not a feature edge is split at its midpoint projected onto the reference instead, so that
+/// the next scans find smaller triangles there, into which the point fits. Without this a dent
+/// narrower than the triangles could stay bridged (SurfaceRemeshing_.ErrorControlFindsADent...
+/// ended 35 tolerances away from it with the mesh renumbered, issue 15).
+template <typename Geometry>
+bool Triangle_optimizer<Geometry>::error_fallback_split(int t, std::vector<char>& touched)
+{
+  Mesh& m = m_mesh;
+  int best = -1;
+  double longest = 0.;
+  for(int i = 0; i < 3; ++i) {
+    if(m.eseg[t][i] >= 0) continue;
+    const int t2 = m.n[t][i];
+    if(t2 >= 0 && t2 < int(touched.size()) && touched[t2]) continue;
+    const double l = (m.point[m.v[t][next3(i)]] - m.point[m.v[t][prev3(i)]]).squaredNorm();
+    if(l > longest) { longest = l; best = i; }
+  }
+  if(best < 0) return false;
+  const int t2 = m.n[t][best];
+  const Point mid = 0.5 * (m.point[m.v[t][next3(best)]] + m.point[m.v[t][prev3(best)]]);
+  if(!error_edge_split(t, best, m_geom.project_free(mid))) return false;
+  if(t2 >= 0 && t2 < int(touched.size())) touched[t2] = 1;
+  return true;
 }
 
 /// inserts p (on the reference, or on the curve of a feature edge) into side i of triangle t

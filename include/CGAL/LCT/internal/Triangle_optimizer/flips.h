@@ -36,6 +36,8 @@ std::size_t Triangle_optimizer<Geometry>::flip_pass(bool only_moved)
   } else {
     m_tri_stamp.resize(m.v.size(), 0);
     ++m_stamp;
+    std::vector<int>& tris = m_star2;
+    tris.clear();
     for(int a : m_moved) {
       if(!m.vertex_alive(a)) continue;
       m.star(a, m_star);
@@ -43,10 +45,15 @@ std::size_t Triangle_optimizer<Geometry>::flip_pass(bool only_moved)
         if(t >= int(m_tri_stamp.size())) m_tri_stamp.resize(m.v.size(), 0);
         if(m_tri_stamp[t] == m_stamp) continue;
         m_tri_stamp[t] = m_stamp;
-        for(int i = 0; i < 3; ++i)
-          if(m.n[t][i] >= 0 && m.eseg[t][i] < 0) stack.emplace_back(t, i);
+        tris.push_back(t);
       }
     }
+    // each edge once: an edge between two collected triangles from its smaller-index side
+    for(int t : tris)
+      for(int i = 0; i < 3; ++i) {
+        const int t2 = m.n[t][i];
+        if(t2 >= 0 && m.eseg[t][i] < 0 && (t2 > t || m_tri_stamp[t2] != m_stamp)) stack.emplace_back(t, i);
+      }
   }
   m_moved.clear();
   std::size_t nf = 0;
@@ -125,26 +132,39 @@ std::size_t Triangle_optimizer<Geometry>::valence_flip_pass()
   Mesh& m = m_mesh;
   if(m_opt.valence_tolerance < 0) return 0;
   compute_valences();
+  // flipping edge (t, i) of the quadrilateral a b d c takes an edge from b and c, gives one to a
+  // and d: the decrease of the valence cost (<= 0: no flip)
+  auto gain = [&](int t, int i) {
+    const int t2 = m.n[t][i];
+    if(t2 < 0 || m.eseg[t][i] >= 0) return 0;
+    const int a = m.v[t][i], b = m.v[t][next3(i)], c = m.v[t][prev3(i)], d = m.v[t2][m.neighbor_index(t2, t)];
+    if(m_valence[b] <= 3 || m_valence[c] <= 3) return 0;
+    const int before = valence_cost(a, m_valence[a]) + valence_cost(d, m_valence[d]) +
+                       valence_cost(b, m_valence[b]) + valence_cost(c, m_valence[c]);
+    const int after = valence_cost(a, m_valence[a] + 1) + valence_cost(d, m_valence[d] + 1) +
+                      valence_cost(b, m_valence[b] - 1) + valence_cost(c, m_valence[c] - 1);
+    return before - after;
+  };
+  // The pass is greedy, and its order matters: the triangles go oldest first. In creation order
+  // (the slot order of a mesh that is not renumbered) Example III's r6 is 0.83, in memory
+  // (Hilbert) order or in a random order 0.795 (issue 15; the manual, "Memory order"). Only the
+  // triangles with a flip that lowers the cost when the pass starts are visited: an age-ordered
+  // walk over all of them reads the mesh at random.
+  std::vector<int>& order = m_age_order;
+  m.triangles_by_age(order, m_age_buffer, [&](int t) { return gain(t, 0) > 0 || gain(t, 1) > 0 || gain(t, 2) > 0; });
   std::size_t nf = 0;
-  for(int t = 0; t < int(m.v.size()); ++t) {
-    if((t & 255) == 0 && time_is_up()) break; // the time limit
-    if(!m.alive[t]) continue;
+  for(std::size_t k = 0; k < order.size(); ++k) {
+    const int t = order[k];
+    if((k & 255) == 0 && time_is_up()) break; // the time limit
     for(int i = 0; i < 3; ++i) {
-      const int t2 = m.n[t][i];
-      if(t2 < 0 || m.eseg[t][i] >= 0) continue;
-      const int i2 = m.neighbor_index(t2, t);
-      const int a = m.v[t][i], b = m.v[t][next3(i)], c = m.v[t][prev3(i)], d = m.v[t2][i2];
-      const int before = valence_cost(a, m_valence[a]) + valence_cost(d, m_valence[d]) +
-                         valence_cost(b, m_valence[b]) + valence_cost(c, m_valence[c]);
-      const int after = valence_cost(a, m_valence[a] + 1) + valence_cost(d, m_valence[d] + 1) +
-                        valence_cost(b, m_valence[b] - 1) + valence_cost(c, m_valence[c] - 1);
-      if(after >= before) continue;
-      if(m_valence[b] <= 3 || m_valence[c] <= 3) continue;
+      if(gain(t, i) <= 0) continue;
       if(!flip_acceptable(t, i, m_opt.valence_tolerance)) continue;
       if(!m.flip_is_topologically_valid(t, i)) continue;
+      const int t2 = m.n[t][i];
+      const int a = m.v[t][i], b = m.v[t][next3(i)], c = m.v[t][prev3(i)], d = m.v[t2][m.neighbor_index(t2, t)];
       m.flip(t, i);
       m_valence[a]++; m_valence[d]++; m_valence[b]--; m_valence[c]--;
-      for(int k = 0; k < 3; ++k) { this->wake(m.v[t][k]); this->wake(m.v[t2][k]); }
+      for(int j = 0; j < 3; ++j) { this->wake(m.v[t][j]); this->wake(m.v[t2][j]); }
       m_moved.push_back(a);
       ++nf;
       break; // t changed

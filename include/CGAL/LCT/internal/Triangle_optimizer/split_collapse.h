@@ -84,21 +84,27 @@ bool Triangle_optimizer<Geometry>::collapsed_star_is_valid(int v, int other, con
 
 /// try to collapse vertex `a` into vertex `b` (b kept at `target`); checks everything
 template <typename Geometry>
-bool Triangle_optimizer<Geometry>::try_collapse(int a, int b, const Point& target)
+bool Triangle_optimizer<Geometry>::try_collapse(int a, int b, const Point& target, bool raise_min)
 {
   Mesh& m = m_mesh;
   if(!m.collapse_is_topologically_valid(a, b, m_star, m_nbrs, m_nbrs2)) return false;
   const Tensor Mt = metric_at(target);
-  double q_old = 1., q_new = 1.;
+  double q_old = 1., q_new = 1., q_changed = 1.;
   Vec<3> n0 = Vec<3>::Zero();
   for(int v : {a, b}) {
     m.star(v, m_star);
-    for(int t : m_star) q_old = std::min(q_old, quality(t));
+    const bool changes = v == a || target != m.point[b];
+    for(int t : m_star) {
+      const double q = quality(t);
+      q_old = std::min(q_old, q);
+      if(changes) q_changed = std::min(q_changed, q);
+    }
     n0 += star_normal(m_star);
   }
   if(!collapsed_star_is_valid(a, b, target, Mt, q_new, n0)) return false;
   if(target != m.point[b] && !collapsed_star_is_valid(b, a, target, Mt, q_new, n0)) return false;
   if(quality_guard_rejects(q_new, q_old, m_opt.quality_guard)) return false;
+  if(raise_min && !(q_new > q_changed + 1e-9)) return false;
   if(m_geom.has_error_control()) {
     // the removed point(s) must stay within the tolerance of the new fan (otherwise the collapse
     // undoes an error split, and the two passes cycle)
@@ -126,7 +132,7 @@ bool Triangle_optimizer<Geometry>::try_collapse(int a, int b, const Point& targe
 /// one collapse of the collapse pass (edge (a, b) exists and is shorter than L / beta): the
 /// candidate (removed, kept, position) triples in turn, the midpoint first for two free vertices
 template <typename Geometry>
-bool Triangle_optimizer<Geometry>::collapse_edge(int a, int b)
+bool Triangle_optimizer<Geometry>::collapse_edge(int a, int b, bool raise_min)
 {
   Mesh& m = m_mesh;
   int t, i;
@@ -140,9 +146,9 @@ bool Triangle_optimizer<Geometry>::collapse_edge(int a, int b)
   };
   bool done = false;
   if(m.kind[a] == FREE_VERTEX && m.kind[b] == FREE_VERTEX && !is_error_vertex(a) && !is_error_vertex(b))
-    done = try_collapse(a, b, m_geom.project_free(Point(0.5 * (m.point[a] + m.point[b]))));
-  if(!done && allowed(a)) done = try_collapse(a, b, m.point[b]);
-  if(!done && allowed(b)) done = try_collapse(b, a, m.point[a]);
+    done = try_collapse(a, b, m_geom.project_free(Point(0.5 * (m.point[a] + m.point[b]))), raise_min);
+  if(!done && allowed(a)) done = try_collapse(a, b, m.point[b], raise_min);
+  if(!done && allowed(b)) done = try_collapse(b, a, m.point[a], raise_min);
   return done;
 }
 

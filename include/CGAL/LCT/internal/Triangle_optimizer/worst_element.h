@@ -113,6 +113,15 @@ std::size_t Triangle_optimizer<Geometry>::worst_element_pass(double q_target, in
       if(!m.alive[t] || quality(t) >= q_target) continue;
       bool done = false;
       for(int i = 0; i < 3 && !done; ++i) done = quality_flip(t, i);
+      // collapses of its edges that raise the worst triangle they change: what neither a flip
+      // nor a move can repair, such as an interior vertex with three triangles (each of its
+      // quadrilaterals is concave at it) or two adjacent vertices of valence 4 across an
+      // anisotropic front (Example II at scales 2.678 and 2.724: xi 0.487 and 0.588, issue 15).
+      // Not in a pure relaxation, which keeps the vertex count
+      for(int k = 0; k < 3 && !done && m_opt.refine; ++k) {
+        const int a = m.v[t][next3(k)], b = m.v[t][prev3(k)];
+        done = collapse_edge(a, b, true);
+      }
       if(done) { ++changes; continue; }
       for(int k = 0; k < 3; ++k) if(improve_vertex_quality(m.v[t][k])) ++changes;
     }
