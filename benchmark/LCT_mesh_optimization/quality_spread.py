@@ -10,7 +10,7 @@ example, the min / median / max of each figure, so that two trees can be compare
 spreads rather than by one draw each.
 
 usage: quality_spread.py [--tool build/bin/lct_mesh_2] [--runs K] [--examples ex1,ex2a,ex3,ex4]
-                         [--step 0.002] [--markdown]
+                         [--step 0.002] [--markdown] [--tool-args "--valence-flip-tolerance 0.5"]
 """
 import argparse
 import json
@@ -31,7 +31,7 @@ FIGURES = [("vertices", "vertices"), ("xi_min", "xi min"), ("xi_avg", "xi avg"),
            ("below30", "% < 30"), ("r6", "r6"), ("seconds", "s")]
 
 
-def run_one(tool, name, factor, tmp):
+def run_one(tool, name, factor, tmp, extra):
     box, scale, target = EXAMPLES[name]
     report = os.path.join(tmp, "r.json")
     cmd = [tool, "--metric", name, "--box", box, "--quiet", "--report", report, "-o", os.path.join(tmp, "m.mesh")]
@@ -39,6 +39,7 @@ def run_one(tool, name, factor, tmp):
         cmd += ["--metric-scale", "%.9g" % (scale * factor)]
     else:
         cmd += ["--vertices", str(int(round(target * factor)))]
+    cmd += extra
     p = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, universal_newlines=True)
     if p.returncode != 0:
         sys.exit("quality_spread.py: %s failed (%d):\n%s" % (" ".join(cmd), p.returncode, p.stderr))
@@ -56,6 +57,7 @@ def main():
     ap.add_argument("--examples", default="ex1,ex2a,ex3,ex4")
     ap.add_argument("--step", type=float, default=0.002)
     ap.add_argument("--markdown", action="store_true", help="summary as a Markdown table")
+    ap.add_argument("--tool-args", default="", help="more options for every run of the tool (one string)")
     a = ap.parse_args()
     if a.runs < 1:
         sys.exit("quality_spread.py: --runs must be at least 1")
@@ -69,7 +71,7 @@ def main():
             rows = []
             for j in range(a.runs):
                 factor = 1 + a.step * (j - (a.runs - 1) / 2)
-                r = run_one(a.tool, n, factor, tmp)
+                r = run_one(a.tool, n, factor, tmp, a.tool_args.split())
                 rows.append(r)
                 print("%-5s x%.4f  " % (n, factor) +
                       "  ".join("%s %s" % (lab, ("%d" % r[k]) if k == "vertices" else ("%.3f" % r[k]))
