@@ -16,10 +16,12 @@
 #include <CGAL/LCT/IO/VTU.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -58,10 +60,15 @@ static void usage(std::ostream& os)
 struct Progress
 {
   bool quiet = false;
+  // the vertex count the metric asks for (0: unknown), filled once the domain is known: what
+  // remains of the refinement
+  std::shared_ptr<double> expected = std::make_shared<double>(0.);
   void after_iteration(const CGAL::LCT::Iteration_info& i) const
   {
     if(quiet) return;
-    std::cerr << "  iteration " << i.iteration << ": " << i.vertices << " vertices, " << i.triangles
+    std::cerr << "  iteration " << i.iteration << ": " << i.vertices << " vertices";
+    if(*expected > 0) std::cerr << " (of about " << std::llround(*expected) << ")";
+    std::cerr << ", " << i.triangles
               << " triangles, +" << i.splits << " splits, -" << i.collapses << " collapses, " << i.flips
               << " flips, " << i.moves << " moves, energy " << i.energy << ", " << i.seconds << " s\n";
   }
@@ -206,10 +213,11 @@ int main(int argc, char** argv)
     // domain
     std::vector<P2> pts;
     std::vector<std::array<int, 3>> tris;
+    Progress progress{quiet};
     auto np = lct::target_edge_length(L).edge_length_ratio(beta).relaxation_only(!refine).quality_guard(guard)
                 .maximum_running_time(time_limit).number_of_iterations(std::size_t(iterations))
                 .number_of_vertices(vertices).convergence(convergence).valence_flip_tolerance(valence_tol)
-                .min_quality_target(min_quality).visitor(Progress{quiet});
+                .min_quality_target(min_quality).visitor(progress);
     const auto t0 = std::chrono::steady_clock::now();
     CGAL::Mesh_optimization_return_code rc;
     if(!initial_file.empty()) {
@@ -245,7 +253,24 @@ int main(int argc, char** argv)
           throw Invalid_input_error("--box: empty or zero-area box (need XMIN < XMAX and YMIN < YMAX)");
         loops = {{P2(box[0], box[2]), P2(box[1], box[2]), P2(box[1], box[3]), P2(box[0], box[3])}};
       }
-      if(!quiet) std::cerr << "lct_mesh_2: meshing from the boundary (" << loops.size() << " loop(s))\n";
+      if(!quiet && refine) {
+        // the vertex count to expect: the target, or the metric's integral over the domain (as for
+        // --vertices); an invalid domain is left to mesh_polygon_2's own error
+        try {
+          if(vertices > 0) *progress.expected = double(vertices);
+          else {
+            CGAL::LCT::internal::Triangle_mesh_2 coarse;
+            CGAL::LCT::internal::build_mesh_from_polygon(
+              loops, CGAL::LCT::Uniform_metric_field<2>(Eigen::Matrix2d::Identity() * 1e-12), L, coarse);
+            *progress.expected = CGAL::LCT::internal::estimate_vertex_count(coarse, metric, L, 20000);
+          }
+        } catch(const std::exception&) { *progress.expected = 0; }
+      }
+      if(!quiet) {
+        std::cerr << "lct_mesh_2: meshing from the boundary (" << loops.size() << " loop(s))";
+        if(*progress.expected > 0) std::cerr << ", about " << std::llround(*progress.expected) << " vertices expected";
+        std::cerr << "\n";
+      }
       rc = CGAL::LCT::mesh_polygon_2(loops, metric, pts, tris, np);
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
