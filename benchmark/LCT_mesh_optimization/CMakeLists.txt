@@ -14,9 +14,9 @@ target_compile_definitions(bench_volume PRIVATE LCT_DATA_DIR="${LCT_DATA_DIR}")
 # the 3D counterpart of the adaptive loop: interpolation error of a spherical front, ours vs TetGen
 add_executable(bench_adapt_3 bench_adapt_3.cpp)
 target_link_libraries(bench_adapt_3 PRIVATE CGAL::LCT_volume)
-# cost per vertex against mesh size (issue 15): 2D Example I from 2k to 2M vertices
+# cost per vertex against mesh size (issue 15): 2D Example I from 2k to 2M vertices, volumes Fig. 15 from 6k to 550k
 add_executable(bench_scaling bench_scaling.cpp)
-target_link_libraries(bench_scaling PRIVATE CGAL::LCT)
+target_link_libraries(bench_scaling PRIVATE CGAL::LCT_volume)
 # quality_spread.py: the paper examples' figures over nearby metric scales (see README.md); the
 # test only checks that the script runs the tool and summarises (two runs of two examples)
 find_package(Python3 COMPONENTS Interpreter QUIET)

@@ -1,10 +1,13 @@
 // bench_scaling: how the cost per vertex grows with the mesh size (issue 15). A timed driver
 // printing tables, never pass/fail. See README.md in this directory.
 //
-//   bench_scaling [--pipeline 2d|all] [--sizes quick|full] [--repeat N] [--scale S] [--svg FILE]
+//   bench_scaling [--pipeline 2d|volume|all] [--sizes quick|full] [--repeat N] [--scale S] [--svg FILE]
 //
 // 2D: lct_mesh_2's pipeline (the paper's Example I, mesh_polygon_2 from the boundary of the
-// square) at metric scales 5.9 -> 5900, about 2 000 -> 2 000 000 vertices. Each case reports
+// square) at metric scales 5.9 -> 5900, about 2 000 -> 2 000 000 vertices. Volumes:
+// lct_mesh_3's pipeline (the paper's Fig. 15, mesh_volume_from_surface from the box's surface,
+// TetGen's initial mesh) at metric scales 1 -> 2.52 (quick) or 1 -> 20 (full), about 6 000 ->
+// 24 000 or -> 550 000 vertices. Each case reports
 // the whole run (boundary, CDT, LCT loop, export), the optimizer and its relaxation sweeps, the
 // quality report, vertex updates per second, the peak resident memory of the case and the time
 // per vertex relative to the ~20k-vertex case. Progress goes to stderr, tables to stdout.
@@ -13,6 +16,10 @@
 #include <CGAL/lct_optimize_mesh_2.h>
 #include <CGAL/LCT/Paper_metric_fields_2.h>
 #include <CGAL/LCT/Quality_report_2.h>
+#include <CGAL/LCT/mesh_volume_3.h>
+#include <CGAL/LCT/Paper_metric_fields_3.h>
+#include <CGAL/LCT/Quality_report_3.h>
+#include <CGAL/lct_optimize_mesh_3.h>
 #include <CGAL/LCT/IO/SVG.h>
 
 #include <algorithm>
@@ -29,6 +36,7 @@
 
 namespace lint = CGAL::LCT::internal;
 typedef Eigen::Vector2d P2;
+typedef Eigen::Vector3d P3;
 typedef std::array<int, 3> Tri;
 typedef std::chrono::steady_clock Clock;
 
@@ -58,8 +66,8 @@ struct Case_result
   std::size_t vertices = 0;
   double total = 0, optimizer = 0, relaxation = 0, report = 0, peak_mb = 0;
   std::size_t updates = 0;
-  double quality_min = 0, quality_avg = 0; // 2D: xi
-  double angle_min = 0;
+  double quality_min = 0, quality_avg = 0; // 2D: xi; volumes: the dihedral angle (degrees)
+  double angle_min = 0;                     // 2D: theta; volumes: slivers (dihedral < 15 degrees)
 };
 
 // ---------------------------------------------------------------- 2D
@@ -97,11 +105,43 @@ static Case_result run_2d(double scale)
   return r;
 }
 
+// ---------------------------------------------------------------- volumes
+static Case_result run_volume(double scale)
+{
+  Case_result r;
+  r.label = "fig15 scale " + fmt(scale, 2);
+  const CGAL::LCT::paper::Any_metric_field_3 metric = CGAL::LCT::paper::named_metric_3("fig15", scale);
+  std::vector<P3> pts;
+  std::vector<Tri> faces;
+  CGAL::LCT::box_surface(P3(metric.lo[0], metric.lo[1], metric.lo[2]), P3(metric.hi[0], metric.hi[1], metric.hi[2]), 2, pts, faces);
+  reset_peak_memory();
+  const auto t0 = Clock::now();
+  CGAL::LCT::Tetrahedral_mesh_3 out;
+  CGAL::LCT::Volume_statistics st;
+  CGAL::LCT::mesh_volume_from_surface(pts, faces, metric, out, CGAL::parameters::default_values(), &st);
+  r.total = seconds_since(t0);
+  const auto t1 = Clock::now();
+  const CGAL::LCT::Quality_report_3 q = CGAL::LCT::compute_quality_report_3(out.points, out.tetrahedra, metric);
+  r.report = seconds_since(t1);
+  r.peak_mb = peak_memory_mb();
+  r.vertices = out.points.size();
+  r.optimizer = st.optimizer.seconds;
+  r.relaxation = st.optimizer.relaxation_seconds;
+  r.updates = st.optimizer.vertex_updates;
+  r.quality_min = q.theta.min;
+  r.quality_avg = q.theta.avg;
+  r.angle_min = double(q.slivers);
+  return r;
+}
+
 // ---------------------------------------------------------------- tables and plot
-static void print_table(const std::string& title, const std::vector<Case_result>& rs, std::size_t reference)
+static void print_table(const std::string& title, const std::vector<Case_result>& rs, std::size_t reference,
+                        bool volume = false)
 {
   std::cout << "\n## " << title << "\n\n"
-            << "| case | vertices | whole run s | µs / vertex | vs ~20k | optimizer s | relaxation s | updates / s (relaxation) | report s | peak MB | bytes / vertex | ξ min / avg | θ min |\n"
+            << "| case | vertices | whole run s | µs / vertex | vs " << (volume ? "first" : "~20k")
+            << " | optimizer s | relaxation s | updates / s (relaxation) | report s | peak MB | bytes / vertex | "
+            << (volume ? "dihedral min / avg | slivers" : "ξ min / avg | θ min") << " |\n"
             << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   const double ref = reference < rs.size() ? rs[reference].total / double(rs[reference].vertices) : 0.;
   for(const auto& r : rs) {
@@ -110,7 +150,8 @@ static void print_table(const std::string& title, const std::vector<Case_result>
               << (ref > 0 ? fmt(pv / ref, 2) : std::string("-")) << " | " << fmt(r.optimizer, 2) << " | " << fmt(r.relaxation, 2)
               << " | " << fmt(r.relaxation > 0 ? double(r.updates) / r.relaxation : 0., 0) << " | " << fmt(r.report, 2) << " | "
               << fmt(r.peak_mb, 1) << " | " << fmt(r.peak_mb * 1048576. / double(r.vertices), 0) << " | "
-              << fmt(r.quality_min, 3) << " / " << fmt(r.quality_avg, 3) << " | " << fmt(r.angle_min, 1) << " |\n";
+              << fmt(r.quality_min, volume ? 1 : 3) << " / " << fmt(r.quality_avg, volume ? 1 : 3) << " | "
+              << fmt(r.angle_min, volume ? 0 : 1) << " |\n";
   }
   std::cout.flush();
 }
@@ -162,17 +203,19 @@ static void write_plot(const std::string& file, const std::vector<std::pair<std:
 
 static void usage(std::ostream& os)
 {
-  os << "usage: bench_scaling [--pipeline 2d|all] [--sizes quick|full] [--repeat N] [--scale S] [--svg FILE]\n"
-        "  --sizes quick  2D up to ~200k vertices (default); full: up to ~2 million\n"
+  os << "usage: bench_scaling [--pipeline 2d|volume|all] [--sizes quick|full] [--repeat N] [--scale S] [--svg FILE]\n"
+        "  --pipeline P   2d (default), volume, or all\n"
+        "  --sizes quick  2D up to ~200k vertices, volumes up to ~24k (default); full: up to ~2 million\n"
+        "                 in 2D, ~550k in volumes (Fig. 15 at scale 20: about an hour)\n"
         "  --repeat N     run each case N times and keep the fastest (default 1)\n"
-        "  --scale S      2D: only Example I at metric scale S\n"
+        "  --scale S      only the case at metric scale S (Example I in 2D, Fig. 15 in volumes)\n"
         "  --svg FILE     plot of the time per vertex against the size (a PNG beside it when\n"
         "                 rsvg-convert or ImageMagick is installed)\n";
 }
 
 int main(int argc, char** argv)
 {
-  std::string pipeline = "all", sizes = "quick", svg;
+  std::string pipeline = "2d", sizes = "quick", svg;
   int repeat = 1;
   double only_scale = 0;
   for(int i = 1; i < argc; ++i) {
@@ -189,7 +232,7 @@ int main(int argc, char** argv)
     else if(a == "-h" || a == "--help") { usage(std::cout); return 0; }
     else { std::cerr << "bench_scaling: unknown option " << a << "\n"; usage(std::cerr); return 2; }
   }
-  if(pipeline != "2d" && pipeline != "all") { std::cerr << "bench_scaling: unknown pipeline " << pipeline << "\n"; return 2; }
+  if(pipeline != "2d" && pipeline != "volume" && pipeline != "all") { std::cerr << "bench_scaling: unknown pipeline " << pipeline << "\n"; return 2; }
   if(sizes != "quick" && sizes != "full") { std::cerr << "bench_scaling: unknown sizes " << sizes << "\n"; return 2; }
   std::cout << "# bench_scaling (" << sizes << ", best of " << repeat << ", one thread)\n";
   std::vector<std::pair<std::string, std::vector<Case_result>>> series;
@@ -212,6 +255,18 @@ int main(int argc, char** argv)
     }
     print_table("2D: lct_mesh_2's pipeline on Example I (mesh_polygon_2 from the boundary)", rs, 2);
     series.emplace_back("2D, Example I", rs);
+  }
+  if(pipeline == "volume" || pipeline == "all") {
+    std::vector<double> scales = {1, 1.59, 2.52};
+    if(sizes == "full") for(double x : {4., 6.35, 10., 20.}) scales.push_back(x);
+    if(only_scale > 0) scales = {only_scale};
+    std::vector<Case_result> rs;
+    for(double s : scales) {
+      std::cerr << "bench_scaling: volume, Fig. 15 at scale " << s << "\n";
+      rs.push_back(best_of([s] { return run_volume(s); }));
+    }
+    print_table("Volumes: lct_mesh_3's pipeline on Fig. 15 (mesh_volume_from_surface from the box's surface)", rs, 0, true);
+    series.emplace_back("volumes, Fig. 15", rs);
   }
   if(!svg.empty()) {
     write_plot(svg, series);
