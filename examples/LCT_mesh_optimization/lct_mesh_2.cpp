@@ -258,12 +258,7 @@ int main(int argc, char** argv)
         // --vertices); an invalid domain is left to mesh_polygon_2's own error
         try {
           if(vertices > 0) *progress.expected = double(vertices);
-          else {
-            CGAL::LCT::internal::Triangle_mesh_2 coarse;
-            CGAL::LCT::internal::build_mesh_from_polygon(
-              loops, CGAL::LCT::Uniform_metric_field<2>(Eigen::Matrix2d::Identity() * 1e-12), L, coarse);
-            *progress.expected = CGAL::LCT::internal::estimate_vertex_count(coarse, metric, L, 20000);
-          }
+          else *progress.expected = CGAL::LCT::internal::estimate_polygon_vertex_count(loops, metric, L, 20000);
         } catch(const std::exception&) { *progress.expected = 0; }
       }
       if(!quiet) {

@@ -133,6 +133,17 @@ double estimate_vertex_count(const Triangle_mesh_2& mesh, const MetricField& met
   return integrate_sqrt_det(mesh, metric, samples) / (std::sqrt(3.) / 4. * L * L) / 2.;
 }
 
+/// Estimated number of vertices of a unit mesh for `metric` over a polygonal domain (the metric
+/// integrated on the constrained triangulation of the loops' corners)
+template <typename MetricField>
+double estimate_polygon_vertex_count(const std::vector<Polygon_loop_2>& loops, const MetricField& metric, double L,
+                                     std::size_t samples = 200000)
+{
+  Triangle_mesh_2 coarse; // the corners only: the domain, to integrate the metric over
+  build_mesh_from_polygon(loops, Uniform_metric_field<2>(Eigen::Matrix2d::Identity() * 1e-12), L, coarse);
+  return estimate_vertex_count(coarse, metric, L, samples);
+}
+
 /// The paper's initial mesh of a polygonal domain: the boundary split to metric length about L
 /// (for the metric scaled to aim at `target_vertices` when non-zero), then the constrained
 /// Delaunay triangulation of the boundary vertices.
@@ -147,14 +158,12 @@ void build_initial_polygon_mesh(const std::vector<Polygon_loop_2>& loops, const 
     build_mesh_from_polygon(loops, metric, L, mesh);
     return;
   }
-  Triangle_mesh_2 coarse; // the corners only: the domain, to integrate the metric over
-  build_mesh_from_polygon(loops, Uniform_metric_field<2>(Eigen::Matrix2d::Identity() * 1e-12), L, coarse);
   if(target_vertices == 0) {
-    check_vertex_estimate(estimate_vertex_count(coarse, metric, L, 20000), max_vertices);
+    check_vertex_estimate(estimate_polygon_vertex_count(loops, metric, L, 20000), max_vertices);
     build_mesh_from_polygon(loops, metric, L, mesh);
     return;
   }
-  const double s = double(target_vertices) / estimate_vertex_count(coarse, metric, L);
+  const double s = double(target_vertices) / estimate_polygon_vertex_count(loops, metric, L);
   build_mesh_from_polygon(loops, Scaled_metric_field<MetricField>(metric, s), L, mesh);
 }
 

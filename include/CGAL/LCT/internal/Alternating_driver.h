@@ -120,7 +120,7 @@ typedef std::vector<std::pair<double, std::pair<int, int>>> Edge_candidates;
 ///   double total_energy() const
 ///   std::vector<int> renumber_mesh()             memory order: per old vertex slot its new index
 ///                                                (-1: dead); empty when the mesh is not renumbered
-///   bool renumbers_mesh() const                   renumber_mesh() does: the sweeps go by octaves
+///   bool sweeps_by_octaves() const                the sweeps go by octaves of the previous move
 template <typename Derived>
 class Alternating_driver
 {
@@ -283,7 +283,7 @@ public:
     Derived& d = derived();
     ++m_stats.relaxation_sweeps;
     return internal::relaxation_sweep(
-      d.number_of_vertex_slots(), m_opt.do_freeze, m_opt.freeze_bound, m_last_move, m_order, m_moves, d.renumbers_mesh(), m_sweep_keys, m_sweep_sorted,
+      d.number_of_vertex_slots(), m_opt.do_freeze, m_opt.freeze_bound, m_last_move, m_order, m_moves, d.sweeps_by_octaves(), m_sweep_keys, m_sweep_sorted,
       [&d](int v) { return d.vertex_movable(v); }, [&d](int v) { return d.relax_vertex(v); },
       [&d](int v, double move) { d.vertex_relaxed(v, move); },
       [&d](int v) -> const std::vector<int>& { return d.vertex_neighbors(v); }, [this] { return time_is_up(); });

@@ -234,7 +234,7 @@ public:
   void post_passes();
   double post_pass_share() const { return defaults::volume_post_pass_share; }
   std::vector<int> renumber_mesh() { return {}; } // tetrahedral meshes are not renumbered (yet)
-  bool renumbers_mesh() const { return false; }
+  bool sweeps_by_octaves() const { return false; }
 
   // ------------------------------------------------------------------ flips
   /// criterion for replacing tetrahedra: by energy (the paper, plus the quality guard), or, in

@@ -538,15 +538,12 @@ public:
     for(int k = 0; k < int(tk.size()); ++k) old_t[k] = tk[k].second;
     permute(point, order); permute(tensor, order); permute(kind, order); permute(seg, order); permute(vtri, order);
     if(!origin.empty()) permute(origin, order);
-    // the ages: kept with their triangles, then re-ranked 0 .. live triangles - 1
-    ensure_births();
+    // the ages: re-ranked 0 .. live triangles - 1, then kept with their triangles
     {
-      std::vector<int> by_birth(next_birth, -1);
-      for(int t : old_t) by_birth[birth[t]] = t;
-      unsigned rank = 0;
-      for(int t : by_birth)
-        if(t >= 0) birth[t] = rank++;
-      next_birth = rank;
+      std::vector<int> by_age, buffer;
+      triangles_by_age(by_age, buffer, [](int) { return true; });
+      for(unsigned rank = 0; rank < by_age.size(); ++rank) birth[by_age[rank]] = rank;
+      next_birth = unsigned(by_age.size());
     }
     permute(birth, old_t);
     permute(v, old_t); permute(n, old_t); permute(eseg, old_t); permute(ref, old_t); permute(alive, old_t);

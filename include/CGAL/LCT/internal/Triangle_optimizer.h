@@ -175,7 +175,7 @@ public:
   std::size_t flip_after_sweep() { return flip_pass(true); }
   std::size_t rescan_when_settled() { return m_geom.has_error_control() ? error_split_pass() : 0; }
   double post_pass_share() const { return defaults::post_pass_share; }
-  bool renumbers_mesh() const { return true; }
+  bool sweeps_by_octaves() const { return true; }
   std::vector<int> renumber_mesh()
   {
     // surfaces are not renumbered yet: renumbered, the cube of

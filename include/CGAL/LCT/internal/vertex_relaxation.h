@@ -143,7 +143,7 @@ double relaxation_sweep(std::size_t n, bool do_freeze, double freeze_bound, std:
   // decreasing previous move, by octaves: within a factor of 2 the vertices go in index order,
   // which after the spatial renumbering (Triangle_mesh::renumber_spatially) is memory order; an
   // exact sort visits a large mesh at random (issue 15). A counting sort: O(n) per sweep.
-  // Without `by_octaves` (meshes that are not renumbered), the exact order.
+  // Without `by_octaves` (the tetrahedral optimizer), the exact order.
   if(!by_octaves)
     std::sort(order.begin(), order.end(), [&](int x, int y) { return last[x] > last[y]; });
   else {
