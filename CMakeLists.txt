@@ -26,6 +26,18 @@ target_include_directories(CGAL_LCT INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_
                                               $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(CGAL_LCT INTERFACE CGAL::CGAL CGAL::Eigen3_support)
+# TBB (Debian libtbb-dev): the threads of the parallel schedule (named parameter number_of_threads,
+# --threads of the tools); without it that schedule runs on one thread and gives the same meshes
+find_package(TBB QUIET)
+include(CGAL_TBB_support)
+if(TARGET CGAL::TBB_support)
+  target_link_libraries(CGAL_LCT INTERFACE CGAL::TBB_support)
+  set(LCT_WITH_TBB ON)
+  message(STATUS "LCT: TBB found, number_of_threads runs on threads")
+else()
+  set(LCT_WITH_TBB OFF)
+  message(STATUS "LCT: TBB not found (Debian: libtbb-dev), number_of_threads runs the parallel schedule on one thread")
+endif()
 
 # TetGen 1.5 (Debian libtet1.5-dev): the initial tetrahedralisation of the volume pipeline
 include(cmake/LCT_TetGen.cmake)

@@ -1,7 +1,8 @@
 // bench_scaling: how the cost per vertex grows with the mesh size (issue 15). A timed driver
 // printing tables, never pass/fail. See README.md in this directory.
 //
-//   bench_scaling [--pipeline 2d|volume|all] [--sizes quick|full] [--repeat N] [--scale S] [--svg FILE]
+//   bench_scaling [--pipeline 2d|volume|all] [--sizes quick|full] [--repeat N] [--scale S]
+//                 [--threads LIST] [--svg FILE]
 //
 // 2D: lct_mesh_2's pipeline (the paper's Example I, mesh_polygon_2 from the boundary of the
 // square) at metric scales 5.9 -> 5900, about 2 000 -> 2 000 000 vertices. Volumes:
@@ -10,7 +11,10 @@
 // 24 000 or -> 550 000 vertices. Each case reports
 // the whole run (boundary, CDT, LCT loop, export), the optimizer and its relaxation sweeps, the
 // quality report, vertex updates per second, the peak resident memory of the case and the time
-// per vertex relative to the ~20k-vertex case. Progress goes to stderr, tables to stdout.
+// per vertex relative to the ~20k-vertex case. With --threads 1,2 each 2D case runs once per
+// thread count (2 and more: the parallel schedule of number_of_threads) and the table gives the
+// speed-up over the one-thread run of the same case, for the whole run and for the relaxation.
+// Progress goes to stderr, tables to stdout.
 
 #include "bench_format.h"
 #include <CGAL/lct_optimize_mesh_2.h>
@@ -63,6 +67,7 @@ static double peak_memory_mb()
 struct Case_result
 {
   std::string label;
+  int threads = 1;
   std::size_t vertices = 0;
   double total = 0, optimizer = 0, relaxation = 0, report = 0, peak_mb = 0;
   std::size_t updates = 0;
@@ -71,16 +76,17 @@ struct Case_result
 };
 
 // ---------------------------------------------------------------- 2D
-static Case_result run_2d(double scale)
+static Case_result run_2d(double scale, int threads)
 {
   Case_result r;
   r.label = "ex1 scale " + fmt(scale, 1);
+  r.threads = threads;
   const auto metric = CGAL::LCT::paper::named_metric_2("ex1", scale);
   const std::vector<std::vector<P2>> loops = {
     {P2(metric.xmin, metric.ymin), P2(metric.xmax, metric.ymin), P2(metric.xmax, metric.ymax), P2(metric.xmin, metric.ymax)}};
   reset_peak_memory();
   const auto t0 = Clock::now();
-  const lint::Optimizer_options o = lint::options_from_np(CGAL::parameters::default_values());
+  const lint::Optimizer_options o = lint::options_from_np(CGAL::LCT::parameters::number_of_threads(threads));
   lint::Optimizer_statistics st;
   std::vector<P2> pts;
   std::vector<Tri> tris;
@@ -92,7 +98,7 @@ static Case_result run_2d(double scale)
   }
   r.total = seconds_since(t0);
   const auto t1 = Clock::now();
-  const CGAL::LCT::Quality_report_2 q = CGAL::LCT::compute_quality_report_2(pts, tris, metric, metric.function);
+  const CGAL::LCT::Quality_report_2 q = CGAL::LCT::compute_quality_report_2(pts, tris, metric, metric.function, threads);
   r.report = seconds_since(t1);
   r.peak_mb = peak_memory_mb();
   r.vertices = pts.size();
@@ -139,19 +145,29 @@ static void print_table(const std::string& title, const std::vector<Case_result>
                         bool volume = false)
 {
   std::cout << "\n## " << title << "\n\n"
-            << "| case | vertices | whole run s | µs / vertex | vs " << (volume ? "first" : "~20k")
+            << "| case | threads | vertices | whole run s | µs / vertex | vs " << (volume ? "first" : "~20k")
             << " | optimizer s | relaxation s | updates / s (relaxation) | report s | peak MB | bytes / vertex | "
-            << (volume ? "dihedral min / avg | slivers" : "ξ min / avg | θ min") << " |\n"
-            << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  const double ref = reference < rs.size() ? rs[reference].total / double(rs[reference].vertices) : 0.;
+            << (volume ? "dihedral min / avg | slivers" : "ξ min / avg | θ min") << " | speed-up whole / relaxation |\n"
+            << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for(const auto& r : rs) {
     const double pv = r.total / double(r.vertices);
-    std::cout << "| " << r.label << " | " << r.vertices << " | " << fmt(r.total, 2) << " | " << fmt(1e6 * pv, 1) << " | "
+    // the reference case with the same thread count
+    double ref = 0.;
+    for(const auto& x : rs)
+      if(reference < rs.size() && x.label == rs[reference].label && x.threads == r.threads) ref = x.total / double(x.vertices);
+    // the one-thread run of the same case
+    const Case_result* one = nullptr;
+    for(const auto& x : rs)
+      if(x.label == r.label && x.threads == 1) one = &x;
+    std::string speedup = "-";
+    if(one && r.threads != 1 && r.total > 0 && r.relaxation > 0)
+      speedup = fmt(one->total / r.total, 2) + " / " + fmt(one->relaxation / r.relaxation, 2);
+    std::cout << "| " << r.label << " | " << r.threads << " | " << r.vertices << " | " << fmt(r.total, 2) << " | " << fmt(1e6 * pv, 1) << " | "
               << (ref > 0 ? fmt(pv / ref, 2) : std::string("-")) << " | " << fmt(r.optimizer, 2) << " | " << fmt(r.relaxation, 2)
               << " | " << fmt(r.relaxation > 0 ? double(r.updates) / r.relaxation : 0., 0) << " | " << fmt(r.report, 2) << " | "
               << fmt(r.peak_mb, 1) << " | " << fmt(r.peak_mb * 1048576. / double(r.vertices), 0) << " | "
               << fmt(r.quality_min, volume ? 1 : 3) << " / " << fmt(r.quality_avg, volume ? 1 : 3) << " | "
-              << fmt(r.angle_min, volume ? 0 : 1) << " |\n";
+              << fmt(r.angle_min, volume ? 0 : 1) << " | " << speedup << " |\n";
   }
   std::cout.flush();
 }
@@ -191,10 +207,12 @@ static void write_plot(const std::string& file, const std::vector<std::pair<std:
   for(const auto& s : series) {
     const char* c = colours[k % 4];
     f << "<polyline fill='none' stroke='" << c << "' stroke-width='2' points='";
-    for(const auto& r : s.second) f << X(double(r.vertices)) << "," << Y(1e6 * r.total / double(r.vertices)) << " ";
+    for(const auto& r : s.second)
+      if(r.threads == s.second.front().threads) f << X(double(r.vertices)) << "," << Y(1e6 * r.total / double(r.vertices)) << " ";
     f << "'/>\n";
     for(const auto& r : s.second)
-      f << "<circle cx='" << X(double(r.vertices)) << "' cy='" << Y(1e6 * r.total / double(r.vertices)) << "' r='3' fill='" << c << "'/>\n";
+      if(r.threads == s.second.front().threads)
+        f << "<circle cx='" << X(double(r.vertices)) << "' cy='" << Y(1e6 * r.total / double(r.vertices)) << "' r='3' fill='" << c << "'/>\n";
     f << "<text x='" << x0 + 10 << "' y='" << y0 + 14 + 16 * k << "' fill='" << c << "'>" << s.first << "</text>\n";
     ++k;
   }
@@ -203,12 +221,15 @@ static void write_plot(const std::string& file, const std::vector<std::pair<std:
 
 static void usage(std::ostream& os)
 {
-  os << "usage: bench_scaling [--pipeline 2d|volume|all] [--sizes quick|full] [--repeat N] [--scale S] [--svg FILE]\n"
+  os << "usage: bench_scaling [--pipeline 2d|volume|all] [--sizes quick|full] [--repeat N] [--scale S]\n"
+        "                     [--threads LIST] [--svg FILE]\n"
         "  --pipeline P   2d (default), volume, or all\n"
         "  --sizes quick  2D up to ~200k vertices, volumes up to ~24k (default); full: up to ~2 million\n"
         "                 in 2D, ~550k in volumes (Fig. 15 at scale 20: about an hour)\n"
         "  --repeat N     run each case N times and keep the fastest (default 1)\n"
         "  --scale S      only the case at metric scale S (Example I in 2D, Fig. 15 in volumes)\n"
+        "  --threads LIST 2D thread counts, e.g. 1,2 (default 1); 2 and more run the parallel schedule\n"
+        "                 (volumes have none yet and run on one thread)\n"
         "  --svg FILE     plot of the time per vertex against the size (a PNG beside it when\n"
         "                 rsvg-convert or ImageMagick is installed)\n";
 }
@@ -218,6 +239,7 @@ int main(int argc, char** argv)
   std::string pipeline = "2d", sizes = "quick", svg;
   int repeat = 1;
   double only_scale = 0;
+  std::vector<int> thread_counts = {1};
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -229,12 +251,25 @@ int main(int argc, char** argv)
     else if(a == "--repeat") repeat = std::max(1, std::atoi(value().c_str()));
     else if(a == "--svg") svg = value();
     else if(a == "--scale") only_scale = std::atof(value().c_str());
+    else if(a == "--threads") {
+      thread_counts.clear();
+      std::stringstream ss(value());
+      std::string x;
+      while(std::getline(ss, x, ',')) {
+        const int t = std::atoi(x.c_str());
+        if(t < 1) { std::cerr << "bench_scaling: --threads takes counts >= 1\n"; return 2; }
+        thread_counts.push_back(t);
+      }
+      if(thread_counts.empty()) { std::cerr << "bench_scaling: --threads needs a list\n"; return 2; }
+    }
     else if(a == "-h" || a == "--help") { usage(std::cout); return 0; }
     else { std::cerr << "bench_scaling: unknown option " << a << "\n"; usage(std::cerr); return 2; }
   }
   if(pipeline != "2d" && pipeline != "volume" && pipeline != "all") { std::cerr << "bench_scaling: unknown pipeline " << pipeline << "\n"; return 2; }
   if(sizes != "quick" && sizes != "full") { std::cerr << "bench_scaling: unknown sizes " << sizes << "\n"; return 2; }
-  std::cout << "# bench_scaling (" << sizes << ", best of " << repeat << ", one thread)\n";
+  std::cout << "# bench_scaling (" << sizes << ", best of " << repeat << ", 2D threads";
+  for(int t : thread_counts) std::cout << " " << t;
+  std::cout << (lint::threads_available() ? "" : "; built without TBB: the parallel schedule on one thread") << ")\n";
   std::vector<std::pair<std::string, std::vector<Case_result>>> series;
   auto best_of = [&](auto run) {
     Case_result best;
@@ -250,10 +285,12 @@ int main(int argc, char** argv)
     if(only_scale > 0) scales = {only_scale};
     std::vector<Case_result> rs;
     for(double s : scales) {
-      std::cerr << "bench_scaling: 2D, Example I at scale " << s << "\n";
-      rs.push_back(best_of([s] { return run_2d(s); }));
+      for(int t : thread_counts) {
+        std::cerr << "bench_scaling: 2D, Example I at scale " << s << ", " << t << " thread(s)\n";
+        rs.push_back(best_of([s, t] { return run_2d(s, t); }));
+      }
     }
-    print_table("2D: lct_mesh_2's pipeline on Example I (mesh_polygon_2 from the boundary)", rs, 2);
+    print_table("2D: lct_mesh_2's pipeline on Example I (mesh_polygon_2 from the boundary)", rs, 2 * thread_counts.size());
     series.emplace_back("2D, Example I", rs);
   }
   if(pipeline == "volume" || pipeline == "all") {

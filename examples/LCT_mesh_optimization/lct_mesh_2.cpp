@@ -46,6 +46,8 @@ static void usage(std::ostream& os)
         "  --quality-guard Q       smallest xi a move may create (default 0.3, 0 = plain energy descent)\n"
         "  --iterations K          maximum outer iterations\n"
         "  --time-limit S          seconds\n"
+        "  --threads N             1 (default): sequential; N >= 2 (0: every core): the parallel schedule,\n"
+        "                          the same mesh for any N\n"
         "  --convergence C         relaxation stops when the largest metric moves average below C (default 0.02)\n"
         "  --valence-flip-tolerance T  energy cost allowed to valence flips (default 1, negative: none)\n"
         "  --min-quality-target Q  final worst-element pass below this xi (default 0.7, 0: none)\n"
@@ -132,7 +134,7 @@ int main(int argc, char** argv)
   bool metric_named = false, scale_given = false, refine = true, quiet = false, have_box = false, evaluate_only = false;
   std::size_t vertices = 0;
   double L = 1., beta = 1.3, guard = 0.3, time_limit = 0., convergence = 0.02, valence_tol = 1., min_quality = 0.7;
-  int iterations = 0;
+  int iterations = 0, threads = 1;
   std::vector<double> box;
   try {
     for(std::size_t i = 0; i < args.size(); ++i) {
@@ -166,6 +168,7 @@ int main(int argc, char** argv)
         iterations = int(lct_tool::parse_count(value(), a, 0, 2147483647));
       }
       else if(a == "--time-limit") time_limit = parse_number(value(), a);
+      else if(a == "--threads") threads = int(lct_tool::parse_count(value(), a, 0, 1024));
       else if(a == "--convergence") convergence = parse_number(value(), a);
       else if(a == "--valence-flip-tolerance") valence_tol = parse_number(value(), a);
       else if(a == "--min-quality-target") min_quality = parse_number(value(), a);
@@ -217,7 +220,7 @@ int main(int argc, char** argv)
     auto np = lct::target_edge_length(L).edge_length_ratio(beta).relaxation_only(!refine).quality_guard(guard)
                 .maximum_running_time(time_limit).number_of_iterations(std::size_t(iterations))
                 .number_of_vertices(vertices).convergence(convergence).valence_flip_tolerance(valence_tol)
-                .min_quality_target(min_quality).visitor(progress);
+                .min_quality_target(min_quality).number_of_threads(threads).visitor(progress);
     const auto t0 = std::chrono::steady_clock::now();
     CGAL::Mesh_optimization_return_code rc;
     if(!initial_file.empty()) {
@@ -270,7 +273,7 @@ int main(int argc, char** argv)
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     // report
-    const auto q = CGAL::LCT::compute_quality_report_2(pts, tris, metric, metric.function);
+    const auto q = CGAL::LCT::compute_quality_report_2(pts, tris, metric, metric.function, threads);
     std::cerr << "lct_mesh_2: " << q.vertices << " vertices, " << q.triangles << " triangles in " << seconds
               << " s (return code " << int(rc) << ")\n"
               << "  xi    min/avg/dev " << q.xi.min << " / " << q.xi.avg << " / " << q.xi.dev << "\n"

@@ -64,13 +64,18 @@ Optimizer_options options_from_np(const NP& np)
     throw Invalid_input_error("min_quality_target must be in [0, 1)");
   if(!(o.time_limit >= 0)) throw Invalid_input_error("time_limit must be >= 0");
   o.max_vertices = choose_parameter(get_parameter(np, lnp::maximum_number_of_vertices), defaults::maximum_number_of_vertices);
+  o.threads = int(choose_parameter(get_parameter(np, lnp::number_of_threads), defaults::number_of_threads));
+  if(o.threads < 0) throw Invalid_input_error("number_of_threads must be >= 0 (0: every hardware thread)");
   if(o.max_iterations < 0) throw Invalid_input_error("max_iteration_number must be >= 0");
   if(!(o.target_edge_length > 0)) throw Invalid_input_error("target_edge_length must be positive");
   if(!(o.edge_length_ratio > 1)) throw Invalid_input_error("edge_length_ratio must be > 1");
   if(!(o.quality_guard >= 0 && o.quality_guard <= 1)) throw Invalid_input_error("quality_guard must be in [0, 1]");
   if(!(o.convergence >= 0)) throw Invalid_input_error("convergence must be >= 0");
-  auto vis = choose_parameter(get_parameter(np, cnp::visitor), Null_visitor());
-  o.visitor = [vis](const Iteration_info& i) { vis.after_iteration(i); };
+  // no visitor: none is called, and the driver does not compute the energy it would report
+  if(!parameters::is_default_parameter<NP, cnp::visitor_t>::value) {
+    auto vis = choose_parameter(get_parameter(np, cnp::visitor), Null_visitor());
+    o.visitor = [vis](const Iteration_info& i) { vis.after_iteration(i); };
+  }
   return o;
 }
 

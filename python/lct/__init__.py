@@ -110,7 +110,8 @@ _COMMON = {
 }
 
 #: keyword options of ``mesh_2d`` and ``optimize_2d`` and their defaults
-OPTIONS_2D = dict(_COMMON, valence_flip_tolerance=1.0, min_quality_target=0.7)
+OPTIONS_2D = dict(_COMMON, valence_flip_tolerance=1.0, min_quality_target=0.7,
+                  number_of_threads=1)  # 1: sequential; >= 2 (0: every core): the parallel schedule
 #: keyword options of ``remesh_surface`` and their defaults (``geometric_tolerance`` None: 1e-4,
 #: or 0 with ``number_of_vertices``, as ``lct_remesh_surface``)
 OPTIONS_SURFACE = dict(OPTIONS_2D, feature_angle=60.0, geometric_tolerance=None, smoothing=2)
@@ -482,7 +483,8 @@ def mesh_2d(loops, metric, **options):
     ``convergence`` (0.02), ``freeze_bound`` (0.01), ``do_freeze`` (True), ``target_edge_length`` (1),
     ``edge_length_ratio`` (1.3), ``relaxation_only`` (False), ``quality_guard`` (0.3),
     ``flip_area_floor`` (1e-8), ``number_of_vertices`` (0), ``valence_flip_tolerance`` (1),
-    ``min_quality_target`` (0.7); and ``metric_scale`` (1), ``metric_passes`` (2) and
+    ``min_quality_target`` (0.7), ``number_of_threads`` (1; 2 or more, or 0 for every core: the
+    parallel schedule, one mesh for any thread count); and ``metric_scale`` (1), ``metric_passes`` (2) and
     ``metric_grid`` (64) for callables, ``callback`` (called with a dict after each outer iteration).
 
     Returns a :class:`MeshResult`: ``points`` (n, 2), ``triangles`` (m, 3, counter-clockwise),

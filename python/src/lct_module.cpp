@@ -445,10 +445,12 @@ struct Common_options
 struct Options_2 : Common_options
 {
   double valence_flip_tolerance, min_quality_target;
+  int number_of_threads;
   explicit Options_2(const py::dict& o) : Common_options(o)
   {
     valence_flip_tolerance = opt<double>(o, "valence_flip_tolerance");
     min_quality_target = opt<double>(o, "min_quality_target");
+    number_of_threads = opt<int>(o, "number_of_threads");
   }
   /// one parameter pack type for every call: one instantiation of the drivers
   auto np(const Py_visitor& vis) const
@@ -466,6 +468,7 @@ struct Options_2 : Common_options
       .flip_area_floor(flip_area_floor)
       .valence_flip_tolerance(valence_flip_tolerance)
       .min_quality_target(min_quality_target)
+      .number_of_threads(number_of_threads)
       .visitor(vis);
   }
 };

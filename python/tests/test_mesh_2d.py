@@ -145,3 +145,19 @@ def test_options(square):
         lct.mesh_2d([square], "uniform", edge_length_ratio=0.9)
     with pytest.raises(ValueError, match="number_of_vertices cannot be combined with relaxation_only"):
         lct.mesh_2d([square], "uniform", number_of_vertices=100, relaxation_only=True)
+
+
+def test_threads_give_one_mesh_and_the_tools_mesh(tmp_path):
+    # number_of_threads >= 2: the parallel schedule, the same mesh every time and the same as
+    # lct_mesh_2 --threads 2; a negative count is refused
+    a = lct.mesh_2d(None, "ex1", metric_scale=59, number_of_threads=2)
+    b = lct.mesh_2d(None, "ex1", metric_scale=59, number_of_threads=2)
+    assert np.array_equal(a.points, b.points) and np.array_equal(a.triangles, b.triangles)
+    ref = run_tool("lct_mesh_2", ["--metric", "ex1", "--metric-scale", 59, "--threads", 2], tmp_path)
+    assert a.report["vertices"] == ref["vertices"]
+    assert a.report["xi"]["min"] == pytest.approx(ref["xi"]["min"], abs=1e-6)
+    seq = lct.mesh_2d(None, "ex1", metric_scale=59)
+    assert abs(a.report["vertices"] - seq.report["vertices"]) < 0.03 * seq.report["vertices"]
+    assert a.report["xi"]["avg"] > seq.report["xi"]["avg"] - 0.01
+    with pytest.raises(lct.InvalidInputError, match="number_of_threads must be >= 0"):
+        lct.mesh_2d(None, "ex1", metric_scale=5.9, number_of_threads=-1)

@@ -27,6 +27,9 @@
 #include <CGAL/Triangulation_2.h>
 
 #include <gtest/gtest.h>
+#ifdef CGAL_LINKED_WITH_TBB
+#  include <tbb/global_control.h>
+#endif
 #include "test_meshes.h"
 
 #include <algorithm>
@@ -1514,6 +1517,7 @@ TEST(Optimizer2_BadInput, NamedParametersOutOfRange)
   EXPECT_THROW(run(lct::number_of_vertices(std::size_t(100)).relaxation_only(true)), Invalid_input_error);
   EXPECT_THROW(run(lct::min_quality_target(1.)), Invalid_input_error);
   EXPECT_THROW(run(lct::min_quality_target(-0.1)), Invalid_input_error);
+  EXPECT_THROW(run(lct::number_of_threads(-1)), Invalid_input_error);
   EXPECT_NO_THROW(run(lct::min_quality_target(0.).valence_flip_tolerance(-1.).number_of_iterations(1)));
   EXPECT_NO_THROW(run(lct::edge_length_ratio(1.01).quality_guard(1.).number_of_iterations(1)));
   EXPECT_NO_THROW(run(lct::quality_guard(0.).number_of_iterations(1)));
@@ -1774,6 +1778,45 @@ TEST(Optimizer2_Params, ValenceFlipToleranceChangesResult)
   EXPECT_NE(results[0], results[1]);
 }
 
+// number_of_threads >= 2, the parallel schedule (issue 15, item 3): the same mesh on any thread
+// count (here: the pool's threads, and the same schedule with TBB held to one thread), the same
+// mesh twice, a valid mesh, and the quality of the sequential schedule
+TEST(Optimizer2_Threads, ParallelScheduleGivesOneMeshOnAnyThreadCount)
+{
+  // a graded anisotropic metric (a front along a circle) on the unit square: some 6000 vertices,
+  // so that the sweeps have blocks to share
+  const auto metric = make_functor_metric_field<2>([](const P2& p) -> M2 {
+    const double r = (p - P2(0.5, 0.5)).norm(), d = r - 0.3;
+    const P2 n = r > 1e-12 ? P2((p - P2(0.5, 0.5)) / r) : P2(1, 0);
+    const double h_n = 0.004 + 0.05 * std::abs(d), h_t = 0.03;
+    return M2(n * n.transpose() / (h_n * h_n) + (M2::Identity() - n * n.transpose()) / (h_t * h_t));
+  });
+  auto run = [&](int threads) {
+    Polygon_result r = mesh_square(metric, lct::number_of_threads(threads));
+    return r;
+  };
+  const Polygon_result seq = run(1), a = run(2), b = run(2);
+  ASSERT_GT(a.pts.size(), 3000u) << "the case is too small to share blocks between threads";
+  EXPECT_EQ(a.pts, b.pts) << "two runs with 2 threads gave different meshes";
+  EXPECT_EQ(a.tris, b.tris);
+#ifdef CGAL_LINKED_WITH_TBB
+  {
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    const Polygon_result c = run(2);
+    EXPECT_EQ(a.pts, c.pts) << "the parallel schedule on one thread gave another mesh";
+    EXPECT_EQ(a.tris, c.tris);
+  }
+#endif
+  for(const auto& t : a.tris)
+    EXPECT_GT(CGAL::LCT::internal::signed_volume<2>({{a.pts[t[0]], a.pts[t[1]], a.pts[t[2]]}}), 0.);
+  const Quality_report_2 qs = compute_quality_report_2(seq.pts, seq.tris, metric);
+  const Quality_report_2 qa = compute_quality_report_2(a.pts, a.tris, metric);
+  EXPECT_NEAR(double(a.pts.size()), double(seq.pts.size()), 0.03 * double(seq.pts.size()));
+  EXPECT_GE(qa.xi.avg, qs.xi.avg - 0.01);
+  EXPECT_GE(qa.xi.min, std::min(0.5, qs.xi.min - 0.1));
+  EXPECT_GE(qa.theta.min, std::min(25., qs.theta.min - 5.));
+}
+
 TEST(Optimizer2_Params, PaperModeRunNeverRaisesEnergy)
 {
   // without the departures (valence flips, worst-element pass) run() is the paper's descent:
@@ -1822,6 +1865,7 @@ TEST(Defaults, ManualTableMatchesHeader)
     {"feature_angle", {d::feature_angle, d::feature_angle}},
     {"sliver_bound", {none, d::sliver_bound}},
     {"maximum_number_of_vertices", {double(d::maximum_number_of_vertices), double(d::volume_maximum_number_of_vertices)}},
+    {"number_of_threads", {double(d::number_of_threads), none}},
   };
   auto cell = [](const std::string& s) {
     const auto a = s.find_first_not_of(' '), b = s.find_last_not_of(' ');

@@ -31,7 +31,8 @@
   X(maximum_size_t,       maximum_size,       maximum_size)                              \
   X(maximum_anisotropy_t, maximum_anisotropy, maximum_anisotropy)                        \
   X(gradation_t,          gradation,          gradation)                                 \
-  X(maximum_number_of_vertices_t, maximum_number_of_vertices, maximum_number_of_vertices)
+  X(maximum_number_of_vertices_t, maximum_number_of_vertices, maximum_number_of_vertices) \
+  X(number_of_threads_t,  number_of_threads,  number_of_threads)
 #if CGAL_VERSION_NR < CGAL_VERSION_NUMBER(6,0,0)   // CGAL 6 defines these, same tag names
 #  define CGAL_LCT_MESH_3_NP(X) X(convergence_ratio_t, convergence_ratio, convergence) \
      X(vertex_freeze_bound_t, vertex_freeze_bound, freeze_bound) X(freeze_t, freeze, do_freeze)

@@ -7,6 +7,7 @@
 
 #include <CGAL/LCT/internal/core.h>
 #include <CGAL/LCT/internal/metric_tensors.h>
+#include <CGAL/LCT/internal/Parallel.h>
 #include <CGAL/LCT/Exceptions.h>
 
 #include <algorithm>
@@ -136,42 +137,56 @@ namespace internal {
 template <typename Local, typename Tensor>
 Quality_report_2 triangle_mesh_report(std::size_t nv, const std::vector<std::array<int, 3>>& tris,
                                       const std::vector<Tensor>& vertex_tensors, const Local& local,
-                                      const std::function<double(const Simplex_points<2>&)>& odt_error = {})
+                                      const std::function<double(const Simplex_points<2>&)>& odt_error = {},
+                                      int number_of_threads = 1)
 {
+  // the per-vertex and per-triangle figures on the threads (`local` and `odt_error` are then
+  // called concurrently), the sums and extremes in index order: the same report on any thread count
+  Thread_pool pool(number_of_threads == 1 ? 1 : resolve_thread_count(number_of_threads));
   Quality_report_2 r;
   r.vertices = nv;
   r.triangles = tris.size();
   r.anisotropy_min = 1e300; r.anisotropy_max = 0;
-  for(const Tensor& M : vertex_tensors) {
-    Eigen::SelfAdjointEigenSolver<Tensor> es(M);
-    const auto ev = es.eigenvalues();
-    // the two largest eigenvalues (a surface tensor is 0 along the normal)
-    const int d = int(ev.size());
-    const double an = std::sqrt(ev[d - 1] / ev[d - 2]);
-    r.anisotropy_min = std::min(r.anisotropy_min, an);
-    r.anisotropy_max = std::max(r.anisotropy_max, an);
+  std::vector<double> an(vertex_tensors.size());
+  pool.for_each_range(vertex_tensors.size(), 4096, [&](std::size_t lo, std::size_t hi, int) {
+    for(std::size_t i = lo; i < hi; ++i) {
+      Eigen::SelfAdjointEigenSolver<Tensor> es(vertex_tensors[i]);
+      const auto ev = es.eigenvalues();
+      // the two largest eigenvalues (a surface tensor is 0 along the normal)
+      const int d = int(ev.size());
+      an[i] = std::sqrt(ev[d - 1] / ev[d - 2]);
+    }
+  });
+  for(double a : an) {
+    r.anisotropy_min = std::min(r.anisotropy_min, a);
+    r.anisotropy_max = std::max(r.anisotropy_max, a);
   }
-  std::vector<double> area(tris.size());
+  std::vector<double> area(tris.size()), energy(tris.size()), odt(odt_error ? tris.size() : 0);
   r.triangle_xi.resize(tris.size());
   r.triangle_theta.resize(tris.size());
   r.triangle_chi.resize(tris.size());
+  pool.for_each_range(tris.size(), 4096, [&](std::size_t lo, std::size_t hi, int) {
+    for(std::size_t t = lo; t < hi; ++t) {
+      Simplex_points<2> P;
+      Mat<2> H;
+      local(t, P, H);
+      double th;
+      r.triangle_xi[t] = triangle_quality(P, H, &th);
+      r.triangle_theta[t] = th;
+      area[t] = signed_volume<2>(P) * std::sqrt(std::max(0., H.determinant()));
+      energy[t] = simplex_energy<2>(P, H);
+      if(odt_error) odt[t] = odt_error(P);
+    }
+  });
   double sum_area = 0;
   std::size_t below30 = 0;
   for(std::size_t t = 0; t < tris.size(); ++t) {
-    Simplex_points<2> P;
-    Mat<2> H;
-    local(t, P, H);
-    double th;
-    r.triangle_xi[t] = triangle_quality(P, H, &th);
-    r.triangle_theta[t] = th;
-    if(th < 30.) ++below30;
-    area[t] = signed_volume<2>(P) * std::sqrt(std::max(0., H.determinant()));
+    if(r.triangle_theta[t] < 30.) ++below30;
     sum_area += area[t];
-    r.lct_energy += simplex_energy<2>(P, H);
+    r.lct_energy += energy[t];
     if(odt_error) {
-      const double e = odt_error(P);
-      r.odt_error += e;
-      r.odt_error_max = std::max(r.odt_error_max, e);
+      r.odt_error += odt[t];
+      r.odt_error_max = std::max(r.odt_error_max, odt[t]);
     }
   }
   r.has_odt_error = bool(odt_error);
@@ -183,19 +198,28 @@ Quality_report_2 triangle_mesh_report(std::size_t nv, const std::vector<std::arr
   r.percent_theta_below_30 = tris.empty() ? 0. : 100. * double(below30) / double(tris.size());
   if(!tris.empty())
     r.worst_triangle = std::size_t(std::min_element(r.triangle_xi.begin(), r.triangle_xi.end()) - r.triangle_xi.begin());
-  // valence of interior vertices: boundary vertices are those on an edge used once
-  std::map<std::pair<int, int>, int> edge_count;
-  std::vector<int> valence(nv, 0);
+  // valence of interior vertices: boundary vertices are those on an edge used once (the edges as
+  // sorted keys: a million triangles in a fraction of a second, issue 15 item 5)
+  std::vector<unsigned long long> edges;
+  edges.reserve(3 * tris.size());
   for(const auto& t : tris)
     for(int i = 0; i < 3; ++i) {
-      const int a = t[i], b = t[(i + 1) % 3];
-      edge_count[{std::min(a, b), std::max(a, b)}]++;
+      const unsigned long long a = unsigned(t[i]), b = unsigned(t[(i + 1) % 3]);
+      edges.push_back(std::min(a, b) << 32 | std::max(a, b));
     }
+  std::sort(edges.begin(), edges.end());
+  std::vector<int> valence(nv, 0);
   std::vector<char> on_boundary(nv, 0);
-  for(const auto& kv : edge_count) {
-    valence[kv.first.first]++;
-    valence[kv.first.second]++;
-    if(kv.second == 1) on_boundary[kv.first.first] = on_boundary[kv.first.second] = 1;
+  for(std::size_t k = 0; k < edges.size();) {
+    std::size_t e = k + 1;
+    while(e < edges.size() && edges[e] == edges[k]) ++e;
+    const std::size_t a = std::size_t(edges[k] >> 32), b = std::size_t(edges[k] & 0xffffffffULL);
+    if(a < nv && b < nv) {
+      valence[a]++;
+      valence[b]++;
+      if(e - k == 1) on_boundary[a] = on_boundary[b] = 1;
+    }
+    k = e;
   }
   std::size_t interior = 0, six = 0;
   for(std::size_t i = 0; i < nv; ++i)
@@ -214,25 +238,29 @@ Quality_report_2 triangle_mesh_report(std::size_t nv, const std::vector<std::arr
   Computes the quality report of a triangle mesh (counter-clockwise triangles, 0-based indices)
   under `metric`. If `function` is given (a Hessian metric's \f$ u \f$), the ODT error is reported too.
   Vertex tensors are evaluated with `metric`; a non-SPD tensor throws `Invalid_input_error`.
+  With `number_of_threads` other than 1 (0: every hardware thread) the report is computed on
+  threads, and `metric` and `function` are called concurrently; the report is the same.
 */
 template <typename MetricField>
 Quality_report_2 compute_quality_report_2(const std::vector<Eigen::Vector2d>& pts,
                                           const std::vector<std::array<int, 3>>& tris,
                                           const MetricField& metric,
-                                          const std::function<double(const Eigen::Vector2d&)>& function = {})
+                                          const std::function<double(const Eigen::Vector2d&)>& function = {},
+                                          int number_of_threads = 1)
 {
   using namespace internal;
   std::vector<Mat<2>> M(pts.size());
-  for(std::size_t i = 0; i < pts.size(); ++i) {
-    M[i] = metric(pts[i]);
-    check_spd<2>(M[i], pts[i], "metric field");
-  }
+  Thread_pool pool(number_of_threads == 1 ? 1 : resolve_thread_count(number_of_threads));
+  pool.for_each_range(pts.size(), 4096, [&](std::size_t lo, std::size_t hi, int) {
+    for(std::size_t i = lo; i < hi; ++i) M[i] = metric(pts[i]);
+  });
+  for(std::size_t i = 0; i < pts.size(); ++i) check_spd<2>(M[i], pts[i], "metric field"); // the first one, in order
   std::function<double(const Simplex_points<2>&)> odt;
   if(function) odt = [&function](const Simplex_points<2>& P) { return odt_triangle_error(P, function); };
   return triangle_mesh_report(pts.size(), tris, M, [&](std::size_t t, Simplex_points<2>& P, Mat<2>& H) {
     P = {{pts[tris[t][0]], pts[tris[t][1]], pts[tris[t][2]]}};
     H = (M[tris[t][0]] + M[tris[t][1]] + M[tris[t][2]]) / 3.;
-  }, odt);
+  }, odt, number_of_threads);
 }
 
 } // namespace LCT

@@ -15,6 +15,7 @@
 
 #include <CGAL/LCT/internal/defaults.h>
 #include <CGAL/LCT/internal/vertex_relaxation.h>
+#include <CGAL/LCT/internal/Parallel.h>
 #include <CGAL/Mesh_optimization_return_code.h>
 #include <CGAL/Real_timer.h>
 
@@ -58,6 +59,7 @@ struct Optimizer_options
   bool freeze_border = false;       // border edges are never split (patch remeshing: shared with the rest)
   int max_regularisation_iterations = defaults::max_regularisation_iterations; // outer iterations with split/collapse
   std::size_t max_vertices = defaults::maximum_number_of_vertices; // the split pass stops at this count; 0 = no bound
+  int threads = defaults::number_of_threads; // 1: the sequential schedule; >= 2 (0: every hardware thread): the parallel one
   std::function<void(const Iteration_info&)> visitor;
 };
 
@@ -121,11 +123,28 @@ typedef std::vector<std::pair<double, std::pair<int, int>>> Edge_candidates;
 ///   std::vector<int> renumber_mesh()             memory order: per old vertex slot its new index
 ///                                                (-1: dead); empty when the mesh is not renumbered
 ///   bool sweeps_by_octaves() const                the sweeps go by octaves of the previous move
+///   static constexpr bool concurrent_relaxation   relax_vertex_concurrently may run on several
+///                                                threads at once, on vertices with no edge between them
+///   and, when concurrent_relaxation:
+///   void reserve_relaxation_slots(int k)          scratch for k threads
+///   template <class F> void for_each_cell(F f) const  f(const int* vertices, int count) per cell
+///   template <class F> bool for_each_changed_cell(F f)  the same on the cells changed since the
+///                                                last call (false: not known, every cell may have)
+///   Relaxed_vertex relax_vertex_concurrently(int v, int slot)  relax_vertex with the scratch of `slot`
+///   const std::vector<int>& vertex_neighbors_concurrently(int v, int slot)  the same for vertex_neighbors
+///   std::size_t flip_after_sweep()                in the parallel schedule (parallel_schedule()),
+///                                                flip rounds instead of a flip stack
 template <typename Derived>
 class Alternating_driver
 {
 public:
-  explicit Alternating_driver(const Optimizer_options& o) : m_opt(o) {}
+  explicit Alternating_driver(const Optimizer_options& o)
+    : m_opt(o), m_pool(o.threads == 1 ? 1 : resolve_thread_count(o.threads)) {}
+
+  /// number_of_threads != 1: the parallel schedule (colour classes in the sweeps, flip rounds),
+  /// the same mesh on any number of threads; 1: the sequential one
+  bool parallel_schedule() const { return m_opt.threads != 1; }
+  const Thread_pool& thread_pool() const { return m_pool; }
 
   /// the current deadline has passed: during the outer loop, time_limit less the share kept for
   /// the post-passes; during the post-passes, time_limit
@@ -282,6 +301,20 @@ public:
   {
     Derived& d = derived();
     ++m_stats.relaxation_sweeps;
+    if constexpr(Derived::concurrent_relaxation) {
+      if(parallel_schedule()) {
+        d.reserve_relaxation_slots(m_pool.slots());
+        return internal::block_relaxation_sweep(
+          m_pool, d.number_of_vertex_slots(), defaults::parallel_block_size, m_opt.do_freeze, m_opt.freeze_bound,
+          m_last_move, m_order, m_moves, d.sweeps_by_octaves(), m_sweep_keys, m_sweep_sorted, m_schedule, m_relaxed,
+          [&d](int v) { return d.vertex_movable(v); }, [&d](int v, int slot) { return d.relax_vertex_concurrently(v, slot); },
+          [&d](int v, double move) { d.vertex_relaxed(v, move); },
+          [this](const Relaxed_vertex& r) { m_stats.vertex_updates += r.updated; m_stats.accepted_moves += r.accepted; },
+          [&d](int v, int slot) -> const std::vector<int>& { return d.vertex_neighbors_concurrently(v, slot); },
+          [&d](auto f) { d.for_each_cell(f); }, [&d](auto f) { return d.for_each_changed_cell(f); },
+          [this] { return time_is_up(); });
+      }
+    }
     return internal::relaxation_sweep(
       d.number_of_vertex_slots(), m_opt.do_freeze, m_opt.freeze_bound, m_last_move, m_order, m_moves, d.sweeps_by_octaves(), m_sweep_keys, m_sweep_sorted,
       [&d](int v) { return d.vertex_movable(v); }, [&d](int v) { return d.relax_vertex(v); },
@@ -303,10 +336,23 @@ public:
   {
     const Derived& d = derived();
     m_cand.clear();
-    d.for_each_edge([&](int a, int b) {
-      const double l = d.metric_edge_length(a, b);
-      if(longer ? l > bound : l < bound) m_cand.push_back({l, {a, b}});
-    });
+    bool parallel = false;
+    if constexpr(Derived::concurrent_relaxation) parallel = parallel_schedule();
+    if(parallel) {
+      // the same candidates: the edges gathered in order, measured on the threads
+      m_edges.clear();
+      d.for_each_edge([&](int a, int b) { m_edges.push_back({a, b}); });
+      m_lengths.resize(m_edges.size());
+      m_pool.for_each_range(m_edges.size(), 4096, [&](std::size_t lo, std::size_t hi, int) {
+        for(std::size_t k = lo; k < hi; ++k) m_lengths[k] = d.metric_edge_length(m_edges[k].first, m_edges[k].second);
+      });
+      for(std::size_t k = 0; k < m_edges.size(); ++k)
+        if(longer ? m_lengths[k] > bound : m_lengths[k] < bound) m_cand.push_back({m_lengths[k], m_edges[k]});
+    } else
+      d.for_each_edge([&](int a, int b) {
+        const double l = d.metric_edge_length(a, b);
+        if(longer ? l > bound : l < bound) m_cand.push_back({l, {a, b}});
+      });
     std::sort(m_cand.begin(), m_cand.end(), [longer](const auto& x, const auto& y) {
       return longer ? x.first > y.first : x.first < y.first;
     });
@@ -356,8 +402,13 @@ protected:
   std::vector<double> m_last_move, m_moves; // per vertex: the previous metric move
   std::vector<int> m_order;                 // the active vertices of the last sweep
   std::vector<int> m_sweep_keys, m_sweep_sorted; // buffers of the sweep's counting sort
+  Thread_pool m_pool;
+  Block_schedule m_schedule;                     // the parallel sweep's blocks and colours
+  std::vector<Relaxed_vertex> m_relaxed;
   std::size_t m_inserted_since_renumbering = 0;
   Edge_candidates m_cand;
+  std::vector<std::pair<int, int>> m_edges; // the parallel candidate scan's edges and lengths
+  std::vector<double> m_lengths;
 };
 
 /// Vertex-count targeting shared by every domain: `run(mesh, scale, options, stats)` optimises

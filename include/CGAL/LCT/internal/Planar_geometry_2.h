@@ -36,6 +36,8 @@ struct Planar_geometry_2
 {
   static constexpr int N = 2;
   static constexpr bool checks_splits = false; // a midpoint split is always valid in the plane
+  static constexpr bool concurrent_relaxation = true; // relax() on several threads at once (the metric field's
+                                                      // operator() is const and must be safe to call concurrently)
   typedef Triangle_mesh<2> Mesh;
   typedef Vec<2> Point;
   typedef Mat<2> Tensor;

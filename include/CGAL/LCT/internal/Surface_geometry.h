@@ -187,6 +187,7 @@ struct Surface_geometry
 {
   static constexpr int N = 3;
   static constexpr bool checks_splits = true;
+  static constexpr bool concurrent_relaxation = false; // the reference surface's locate cache is not thread-safe
   typedef Triangle_mesh<3> Mesh;
   typedef Vec<3> Point;
   typedef Mat<3> Tensor;

@@ -235,6 +235,7 @@ public:
   double post_pass_share() const { return defaults::volume_post_pass_share; }
   std::vector<int> renumber_mesh() { return {}; } // tetrahedral meshes are not renumbered (yet)
   bool sweeps_by_octaves() const { return false; }
+  static constexpr bool concurrent_relaxation = false; // the tetrahedral optimizer runs the sequential schedule (yet)
 
   // ------------------------------------------------------------------ flips
   /// criterion for replacing tetrahedra: by energy (the paper, plus the quality guard), or, in

@@ -125,6 +125,18 @@ public:
 
   std::vector<int> free_vertices, free_triangles;
   std::size_t n_live_vertices = 0, n_live_triangles = 0;
+  // the log of the triangles changed since the parallel sweep last read it (its block schedule,
+  // Block_schedule in vertex_relaxation.h): a flip adds its two triangles; every other change of
+  // the triangles (and a log longer than the mesh) sets cells_reset instead
+  std::vector<int> changed_cells;
+  bool cells_reset = true;
+  void log_flip(int t, int t2)
+  {
+    if(cells_reset) return;
+    if(changed_cells.size() > v.size()) { cells_reset = true; changed_cells.clear(); return; }
+    changed_cells.push_back(t);
+    changed_cells.push_back(t2);
+  }
 
   std::size_t number_of_vertices() const { return n_live_vertices; }
   std::size_t number_of_triangles() const { return n_live_triangles; }
@@ -175,6 +187,7 @@ public:
   int add_triangle(int a, int b, int c, int r)
   {
     int t;
+    cells_reset = true;
     ensure_births();
     if(!free_triangles.empty()) {
       t = free_triangles.back(); free_triangles.pop_back();
@@ -344,6 +357,7 @@ public:
     fix_back_link(n_bd, t2, t);
     fix_back_link(n_ca, t, t2);
     vtri[a] = t; vtri[b] = t; vtri[d] = t; vtri[c] = t2;
+    log_flip(t, t2);
   }
 
   /// Split the edge (b, c) opposite a = v[t][i] at point p; returns the new vertex m.
@@ -351,6 +365,7 @@ public:
   /// (d, c, m) plus (d, m, b). The two halves inherit the edge's constraint.
   int split_edge(int t, int i, const Point& p, const Tensor& M)
   {
+    cells_reset = true;
     const int t2 = n[t][i];
     const int s = eseg[t][i];
     const int a = v[t][i], b = v[t][next3(i)], c = v[t][prev3(i)];
@@ -388,6 +403,7 @@ public:
   /// returns the new vertex m (free)
   int split_face(int t, const Point& p, const Tensor& M)
   {
+    cells_reset = true;
     const int a = v[t][0], b = v[t][1], c = v[t][2];
     const int n0 = n[t][0], n1 = n[t][1], n2 = n[t][2];
     const int s0 = eseg[t][0], s1 = eseg[t][1], s2 = eseg[t][2];
@@ -445,6 +461,7 @@ public:
   /// moved to `target`. The caller has checked the validity (link condition, orientation).
   void collapse(int a, int b, const Point& target, const Tensor& M)
   {
+    cells_reset = true;
     std::vector<int> s;
     star(a, s);
     // triangles containing both a and b die; their outer neighbours across the edges opposite a and
@@ -501,6 +518,7 @@ public:
   /// random (issue 15: 2D vertex updates 5x slower at 200k vertices than at 2k).
   std::vector<int> renumber_spatially()
   {
+    cells_reset = true;
     typedef CGAL::Simple_cartesian<double> K;
     typedef std::conditional_t<N == 2, K::Point_2, K::Point_3> KP;
     std::vector<KP> kp(point.size());

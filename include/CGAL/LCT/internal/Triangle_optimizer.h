@@ -88,6 +88,12 @@ public:
 
   double total_energy() const
   {
+    if(parallel_flips())
+      return this->thread_pool().sum(m_mesh.v.size(), 4096, [this](std::size_t t) {
+        if(!m_mesh.alive[t]) return 0.;
+        const Local_triangle L = local(int(t));
+        return simplex_energy<2>(L.P, L.H);
+      });
     double e = 0.;
     for(int t = 0; t < int(m_mesh.v.size()); ++t)
       if(m_mesh.alive[t]) { const Local_triangle L = local(t); e += simplex_energy<2>(L.P, L.H); }
@@ -120,18 +126,45 @@ public:
   /// length of the move.
   double relax_vertex(int a)
   {
+    const Relaxed_vertex r = relax_vertex_with(a, m_star, m_star_simplices);
+    m_stats.vertex_updates += r.updated;
+    m_stats.accepted_moves += r.accepted;
+    return r.move;
+  }
+  /// the same update with the scratch buffers given: it writes only vertex a, so the parallel
+  /// sweep runs it at once on vertices with no edge between them (when the geometry allows it)
+  Relaxed_vertex relax_vertex_with(int a, std::vector<int>& star, std::vector<Star_simplex<2>>& buf)
+  {
+    Relaxed_vertex r;
     Mesh& m = m_mesh;
-    if(m.kind[a] == CORNER_VERTEX) return 0.;
-    m.star(a, m_star);
-    if(m_star.empty()) return 0.;
+    if(m.kind[a] == CORNER_VERTEX) return r;
+    m.star(a, star);
+    if(star.empty()) return r;
     auto quality = [](const Simplex_points<2>& P, const M2& H, double* q) { return triangle_energy_quality(P, H, q); };
-    ++m_stats.vertex_updates;
-    const auto u = m_geom.relax(m, a, m_star, m_star_simplices, quality, m_opt.quality_guard);
-    if(!u.moved) return 0.;
-    ++m_stats.accepted_moves;
+    r.updated = true;
+    const auto u = m_geom.relax(m, a, star, buf, quality, m_opt.quality_guard);
+    if(!u.moved) return r;
+    r.accepted = true;
     m.point[a] = u.p;
     m.tensor[a] = u.M;
-    return u.metric_move;
+    r.move = u.metric_move;
+    return r;
+  }
+  /// the parallel sweep's plug-in points (Alternating_driver::relaxation_sweep)
+  static constexpr bool concurrent_relaxation = Geometry::concurrent_relaxation;
+  /// the parallel schedule of the flips, the valence pass's scan and the energy: only where the
+  /// geometry's tests may run concurrently (the plane; a surface runs the sequential schedule)
+  bool parallel_flips() const { return concurrent_relaxation && this->parallel_schedule(); }
+  void reserve_relaxation_slots(int k) { if(int(m_relax_slots.size()) < k) m_relax_slots.resize(k); }
+  Relaxed_vertex relax_vertex_concurrently(int a, int slot)
+  {
+    return relax_vertex_with(a, m_relax_slots[slot].star, m_relax_slots[slot].simplices);
+  }
+  const std::vector<int>& vertex_neighbors_concurrently(int a, int slot)
+  {
+    Relax_scratch& s = m_relax_slots[slot];
+    m_mesh.neighbors(a, s.star, s.neighbors);
+    return s.neighbors;
   }
 
   /// the vertex or its star changed since the last error scan
@@ -149,6 +182,25 @@ public:
   void vertex_relaxed(int a, double d) { if(d > 0) { m_moved.push_back(a); mark_changed(a); } }
   const std::vector<int>& vertex_neighbors(int a) { m_mesh.neighbors(a, m_star, m_nbrs); return m_nbrs; }
   void vertex_woken(int a) { mark_changed(a); }
+  /// f(vertices, 3) once per live triangle, in slot order
+  template <typename F> void for_each_cell(F f) const
+  {
+    for(int t = 0; t < int(m_mesh.v.size()); ++t)
+      if(m_mesh.alive[t]) f(m_mesh.v[t].data(), 3);
+  }
+  /// f(vertices, 3) once per live triangle flipped since the last call (Triangle_mesh's log);
+  /// false when the triangles changed otherwise (splits, collapses, renumbering)
+  template <typename F> bool for_each_changed_cell(F f)
+  {
+    Mesh& m = m_mesh;
+    const bool known = !m.cells_reset;
+    if(known)
+      for(int t : m.changed_cells)
+        if(m.alive[t]) f(m.v[t].data(), 3);
+    m.changed_cells.clear();
+    m.cells_reset = false;
+    return known;
+  }
   /// f(a, b) once per edge: the triangles in order, interior edges from their a < b side
   template <typename F> void for_each_edge(F f) const
   {
@@ -206,6 +258,9 @@ public:
   bool flip_acceptable(int t, int i, double tol) const;
   /// flips until none applies (with only_moved: around the vertices moved since the last pass)
   std::size_t flip_pass(bool only_moved = false);
+  /// the parallel schedule's flips of the candidates in m_flip_stack (see flip_pass)
+  std::size_t flip_rounds();
+  void collect_moved_edges();
   void compute_valences();
   int valence_target(int a) const
   {
@@ -270,6 +325,13 @@ protected:
   std::vector<std::pair<int, int>> m_flip_stack;
   std::vector<int> m_star, m_star2, m_nbrs, m_nbrs2;
   std::vector<int> m_age_order, m_age_buffer; // the valence pass's triangles, oldest first
+  struct Relax_scratch { std::vector<int> star, neighbors; std::vector<Star_simplex<2>> simplices; };
+  std::vector<Relax_scratch> m_relax_slots; // per thread of the parallel sweep
+  std::vector<char> m_flip_ok;              // the parallel flip rounds: per candidate, its test
+  std::vector<int> m_flip_round;            // per triangle: the last round that flipped it
+  std::vector<std::pair<int, int>> m_flip_next;
+  std::vector<char> m_vertex_flag;          // collect_moved_edges: the vertices moved
+  int m_round = 0;
 };
 
 /// the 2D driver: Triangle_optimizer over the planar adapter

@@ -37,6 +37,8 @@ constexpr int max_regularisation_iterations = 200; // outer iterations with spli
 // vertex, volumes about 2 KB); a metric whose estimate exceeds it is refused before any
 // allocation, and the split pass stops there
 constexpr std::size_t maximum_number_of_vertices = 20000000; // (volumes: volume_maximum_number_of_vertices)
+constexpr int number_of_threads = 1;              // 1: sequential; >= 2 (0: every hardware thread): the parallel schedule
+constexpr int parallel_block_size = 1024;         // vertex slots per block of the parallel sweep (internal)
 constexpr double post_pass_share = 0.1;            // of time_limit, kept for the worst-element pass (volumes below)
 
 // ---- surfaces

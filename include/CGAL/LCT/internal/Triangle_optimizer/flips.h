@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <vector>
 
 namespace CGAL {
@@ -33,6 +34,8 @@ std::size_t Triangle_optimizer<Geometry>::flip_pass(bool only_moved)
       if(m.alive[t])
         for(int i = 0; i < 3; ++i)
           if(m.n[t][i] > t && m.eseg[t][i] < 0) stack.emplace_back(t, i);
+  } else if(parallel_flips()) {
+    collect_moved_edges();
   } else {
     m_tri_stamp.resize(m.v.size(), 0);
     ++m_stamp;
@@ -56,6 +59,7 @@ std::size_t Triangle_optimizer<Geometry>::flip_pass(bool only_moved)
       }
   }
   m_moved.clear();
+  if(parallel_flips()) return flip_rounds();
   std::size_t nf = 0;
   const std::size_t cap = 50 * m.number_of_triangles() + 1000;
   std::size_t visited = 0;
@@ -74,6 +78,113 @@ std::size_t Triangle_optimizer<Geometry>::flip_pass(bool only_moved)
       if(m.n[t2][k] >= 0 && m.n[t2][k] != t && m.eseg[t2][k] < 0) stack.emplace_back(t2, k);
     }
     for(int k = 0; k < 3; ++k) { this->wake(m.v[t][k]); this->wake(m.v[t2][k]); }
+  }
+  m_stats.flips += nf;
+  return nf;
+}
+
+/// The parallel schedule's candidates of flip_pass(true), in m_flip_stack: the same edges (those
+/// of the triangles with a vertex in m_moved, each once) in (triangle, index) order, from a scan
+/// of the triangles on the thread pool when many vertices moved, from the stars otherwise
+template <typename Geometry>
+void Triangle_optimizer<Geometry>::collect_moved_edges()
+{
+  Mesh& m = m_mesh;
+  std::vector<std::pair<int, int>>& out = m_flip_stack;
+  m_vertex_flag.resize(m.point.size(), 0);
+  for(int a : m_moved) if(m.vertex_alive(a)) m_vertex_flag[a] = 1;
+  auto collected = [&](int t) {
+    return m.alive[t] && (m_vertex_flag[m.v[t][0]] | m_vertex_flag[m.v[t][1]] | m_vertex_flag[m.v[t][2]]);
+  };
+  auto edges_of = [&](int t, std::vector<std::pair<int, int>>& o) {
+    for(int i = 0; i < 3; ++i) {
+      const int t2 = m.n[t][i];
+      if(t2 >= 0 && m.eseg[t][i] < 0 && (t2 > t || !collected(t2))) o.emplace_back(t, i);
+    }
+  };
+  out.clear();
+  if(16 * m_moved.size() > m.number_of_triangles()) {
+    // ranges of triangles, each range's edges in slot order, the ranges put together in order
+    std::vector<std::pair<std::size_t, std::vector<std::pair<int, int>>>> parts;
+    std::mutex parts_mutex;
+    this->thread_pool().for_each_range(m.v.size(), 4096, [&](std::size_t b, std::size_t e, int) {
+      std::vector<std::pair<int, int>> o;
+      for(std::size_t t = b; t < e; ++t)
+        if(collected(int(t))) edges_of(int(t), o);
+      std::lock_guard<std::mutex> lock(parts_mutex);
+      parts.emplace_back(b, std::move(o));
+    });
+    std::sort(parts.begin(), parts.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    for(const auto& p : parts) out.insert(out.end(), p.second.begin(), p.second.end());
+  } else {
+    std::vector<int>& tris = m_star2;
+    tris.clear();
+    for(int a : m_moved) {
+      if(!m.vertex_alive(a)) continue;
+      m.star(a, m_star);
+      tris.insert(tris.end(), m_star.begin(), m_star.end());
+    }
+    std::sort(tris.begin(), tris.end());
+    tris.erase(std::unique(tris.begin(), tris.end()), tris.end());
+    for(int t : tris) edges_of(t, out);
+  }
+  for(int a : m_moved) if(a < int(m_vertex_flag.size())) m_vertex_flag[a] = 0;
+}
+
+/// The parallel schedule's flips (number_of_threads >= 2): rounds over the candidate edges in
+/// m_flip_stack. The flip tests of a round run on the thread pool (a test reads the two
+/// triangles of its edge and writes nothing); then, in the candidates' order, each accepted flip
+/// is made unless an earlier flip of the round changed one of its two triangles, in which case
+/// the edge is tested again in the next round, with the outer edges of the flipped quadrilaterals.
+/// The flips made depend on the candidates' order only, not on the threads.
+template <typename Geometry>
+std::size_t Triangle_optimizer<Geometry>::flip_rounds()
+{
+  Mesh& m = m_mesh;
+  std::vector<std::pair<int, int>>& cand = m_flip_stack;
+  std::vector<std::pair<int, int>>& next = m_flip_next;
+  std::size_t nf = 0;
+  const std::size_t cap = 50 * m.number_of_triangles() + 1000;
+  auto open_edge = [&m](int t, int i) { return m.alive[t] && m.n[t][i] >= 0 && m.eseg[t][i] < 0; };
+  while(!cand.empty() && nf < cap) {
+    if(time_is_up()) break; // the time limit (a valid mesh at any point)
+    m_flip_ok.assign(cand.size(), 0);
+    this->thread_pool().for_each_range(cand.size(), 512, [&](std::size_t b, std::size_t e, int) {
+      for(std::size_t k = b; k < e; ++k) {
+        const int t = cand[k].first, i = cand[k].second;
+        m_flip_ok[k] = open_edge(t, i) && flip_improves(t, i);
+      }
+    });
+    ++m_round;
+    m_flip_round.resize(m.v.size(), 0);
+    next.clear();
+    // each edge once in the next round: from the side of its smaller triangle
+    auto push = [&](int t, int i) {
+      if(!open_edge(t, i)) return;
+      const int t2 = m.n[t][i];
+      if(t2 < t) { i = m.neighbor_index(t2, t); t = t2; }
+      next.emplace_back(t, i);
+    };
+    for(std::size_t k = 0; k < cand.size() && nf < cap; ++k) {
+      if(!m_flip_ok[k]) continue;
+      const int t = cand[k].first, i = cand[k].second;
+      if(!open_edge(t, i)) continue;
+      const int t2 = m.n[t][i];
+      if(m_flip_round[t] == m_round || m_flip_round[t2] == m_round) { push(t, i); continue; } // changed: test again
+      if(!m.flip_is_topologically_valid(t, i)) continue;
+      m.flip(t, i);
+      ++nf;
+      m_flip_round[t] = m_flip_round[t2] = m_round;
+      for(int j = 0; j < 3; ++j) {
+        if(m.n[t][j] != t2) push(t, j);
+        if(m.n[t2][j] != t) push(t2, j);
+      }
+      for(int j = 0; j < 3; ++j) { this->wake(m.v[t][j]); this->wake(m.v[t2][j]); }
+    }
+    // duplicates out, in a fixed order
+    std::sort(next.begin(), next.end());
+    next.erase(std::unique(next.begin(), next.end()), next.end());
+    cand.swap(next);
   }
   m_stats.flips += nf;
   return nf;
@@ -151,7 +262,16 @@ std::size_t Triangle_optimizer<Geometry>::valence_flip_pass()
   // triangles with a flip that lowers the cost when the pass starts are visited: an age-ordered
   // walk over all of them reads the mesh at random.
   std::vector<int>& order = m_age_order;
-  m.triangles_by_age(order, m_age_buffer, [&](int t) { return gain(t, 0) > 0 || gain(t, 1) > 0 || gain(t, 2) > 0; });
+  auto has_gain = [&](int t) { return m.alive[t] && (gain(t, 0) > 0 || gain(t, 1) > 0 || gain(t, 2) > 0); };
+  if(parallel_flips()) {
+    // the same triangles, tested on the threads
+    m_flip_ok.assign(m.v.size(), 0);
+    this->thread_pool().for_each_range(m.v.size(), 4096, [&](std::size_t lo, std::size_t hi, int) {
+      for(std::size_t t = lo; t < hi; ++t) m_flip_ok[t] = has_gain(int(t));
+    });
+    m.triangles_by_age(order, m_age_buffer, [&](int t) { return m_flip_ok[t] != 0; });
+  } else
+    m.triangles_by_age(order, m_age_buffer, has_gain);
   std::size_t nf = 0;
   for(std::size_t k = 0; k < order.size(); ++k) {
     const int t = order[k];
