@@ -207,12 +207,10 @@ static void write_plot(const std::string& file, const std::vector<std::pair<std:
   for(const auto& s : series) {
     const char* c = colours[k % 4];
     f << "<polyline fill='none' stroke='" << c << "' stroke-width='2' points='";
-    for(const auto& r : s.second)
-      if(r.threads == s.second.front().threads) f << X(double(r.vertices)) << "," << Y(1e6 * r.total / double(r.vertices)) << " ";
+    for(const auto& r : s.second) f << X(double(r.vertices)) << "," << Y(1e6 * r.total / double(r.vertices)) << " ";
     f << "'/>\n";
     for(const auto& r : s.second)
-      if(r.threads == s.second.front().threads)
-        f << "<circle cx='" << X(double(r.vertices)) << "' cy='" << Y(1e6 * r.total / double(r.vertices)) << "' r='3' fill='" << c << "'/>\n";
+      f << "<circle cx='" << X(double(r.vertices)) << "' cy='" << Y(1e6 * r.total / double(r.vertices)) << "' r='3' fill='" << c << "'/>\n";
     f << "<text x='" << x0 + 10 << "' y='" << y0 + 14 + 16 * k << "' fill='" << c << "'>" << s.first << "</text>\n";
     ++k;
   }
@@ -291,7 +289,11 @@ int main(int argc, char** argv)
       }
     }
     print_table("2D: lct_mesh_2's pipeline on Example I (mesh_polygon_2 from the boundary)", rs, 2 * thread_counts.size());
-    series.emplace_back("2D, Example I", rs);
+    for(int t : thread_counts) { // one line per thread count in the plot
+      std::vector<Case_result> rt;
+      for(const auto& r : rs) if(r.threads == t) rt.push_back(r);
+      series.emplace_back("2D, Example I, " + std::to_string(t) + (t == 1 ? " thread" : " threads"), rt);
+    }
   }
   if(pipeline == "volume" || pipeline == "all") {
     std::vector<double> scales = {1, 1.59, 2.52};
