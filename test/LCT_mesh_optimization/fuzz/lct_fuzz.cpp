@@ -10,7 +10,7 @@
 //   medit_sol   read_medit_sol, the tensor conversion and a write-read round trip
 //   gmsh        read_gmsh_msh (ASCII and binary, 2.2 and 4.1), then as medit_mesh
 //   off obj ply stl  read_triangle_surface (CGAL's polygon-soup readers and the package's checks)
-//   optimize_2  the 2D optimiser: a star-shaped polygon meshed from its boundary, a perturbed grid
+//   optimize_2  the 2D optimiser (sequential or parallel schedule): a star-shaped polygon meshed from its boundary, a perturbed grid
 //               or raw arrays, with a metric of anisotropy up to 1e6 whose eigenvalues change by
 //               up to 1e8 across one element
 //   optimize_3  the volume optimiser: a perturbed Kuhn cube or raw arrays, same kind of metric
@@ -238,7 +238,10 @@ int fuzz_optimize_2(FuzzedDataProvider& fdp)
   const int target = fdp.ConsumeIntegralInRange<int>(4, 40);
   const Hostile_metric<2> h = hostile_metric<2>(fdp, target);
   const auto metric = CGAL::LCT::make_functor_metric_field<2>(h);
-  const auto np = CGAL::LCT::parameters::maximum_running_time(2.).number_of_iterations(4);
+  // the sequential or the parallel schedule (number_of_threads 2: block sweeps, flip rounds),
+  // read last so that the older corpus inputs keep their meaning
+  const int threads = fdp.ConsumeBool() ? 2 : 1;
+  const auto np = CGAL::LCT::parameters::maximum_running_time(2.).number_of_iterations(4).number_of_threads(threads);
   std::vector<Eigen::Vector2d> out_p;
   std::vector<std::array<int, 3>> out_t;
   try {
