@@ -142,7 +142,7 @@ Quality_report_2 triangle_mesh_report(std::size_t nv, const std::vector<std::arr
 {
   // the per-vertex and per-triangle figures on the threads (`local` and `odt_error` are then
   // called concurrently), the sums and extremes in index order: the same report on any thread count
-  Thread_pool pool(number_of_threads == 1 ? 1 : resolve_thread_count(number_of_threads));
+  const Thread_pool pool(number_of_threads);
   Quality_report_2 r;
   r.vertices = nv;
   r.triangles = tris.size();
@@ -250,7 +250,7 @@ Quality_report_2 compute_quality_report_2(const std::vector<Eigen::Vector2d>& pt
 {
   using namespace internal;
   std::vector<Mat<2>> M(pts.size());
-  Thread_pool pool(number_of_threads == 1 ? 1 : resolve_thread_count(number_of_threads));
+  const Thread_pool pool(number_of_threads);
   pool.for_each_range(pts.size(), 4096, [&](std::size_t lo, std::size_t hi, int) {
     for(std::size_t i = lo; i < hi; ++i) M[i] = metric(pts[i]);
   });

@@ -139,11 +139,16 @@ class Alternating_driver
 {
 public:
   explicit Alternating_driver(const Optimizer_options& o)
-    : m_opt(o), m_pool(o.threads == 1 ? 1 : resolve_thread_count(o.threads)) {}
+    : m_opt(o), m_pool(o.threads) {}
 
-  /// number_of_threads != 1: the parallel schedule (colour classes in the sweeps, flip rounds),
-  /// the same mesh on any number of threads; 1: the sequential one
-  bool parallel_schedule() const { return m_opt.threads != 1; }
+  /// number_of_threads != 1, where the mesh optimizer has one (Derived::concurrent_relaxation):
+  /// the parallel schedule (block sweeps, flip rounds), the same mesh on any number of threads;
+  /// otherwise the sequential one
+  bool parallel_schedule() const
+  {
+    if constexpr(Derived::concurrent_relaxation) return m_opt.threads != 1;
+    else return false;
+  }
   const Thread_pool& thread_pool() const { return m_pool; }
 
   /// the current deadline has passed: during the outer loop, time_limit less the share kept for
@@ -336,9 +341,10 @@ public:
   {
     const Derived& d = derived();
     m_cand.clear();
-    bool parallel = false;
-    if constexpr(Derived::concurrent_relaxation) parallel = parallel_schedule();
-    if(parallel) {
+    auto keep = [&](double l, int a, int b) {
+      if(longer ? l > bound : l < bound) m_cand.push_back({l, {a, b}});
+    };
+    if(parallel_schedule()) {
       // the same candidates: the edges gathered in order, measured on the threads
       m_edges.clear();
       d.for_each_edge([&](int a, int b) { m_edges.push_back({a, b}); });
@@ -346,13 +352,9 @@ public:
       m_pool.for_each_range(m_edges.size(), 4096, [&](std::size_t lo, std::size_t hi, int) {
         for(std::size_t k = lo; k < hi; ++k) m_lengths[k] = d.metric_edge_length(m_edges[k].first, m_edges[k].second);
       });
-      for(std::size_t k = 0; k < m_edges.size(); ++k)
-        if(longer ? m_lengths[k] > bound : m_lengths[k] < bound) m_cand.push_back({m_lengths[k], m_edges[k]});
+      for(std::size_t k = 0; k < m_edges.size(); ++k) keep(m_lengths[k], m_edges[k].first, m_edges[k].second);
     } else
-      d.for_each_edge([&](int a, int b) {
-        const double l = d.metric_edge_length(a, b);
-        if(longer ? l > bound : l < bound) m_cand.push_back({l, {a, b}});
-      });
+      d.for_each_edge([&](int a, int b) { keep(d.metric_edge_length(a, b), a, b); });
     std::sort(m_cand.begin(), m_cand.end(), [longer](const auto& x, const auto& y) {
       return longer ? x.first > y.first : x.first < y.first;
     });

@@ -42,20 +42,12 @@ inline constexpr bool threads_available()
 #endif
 }
 
-/// the thread count a `number_of_threads` parameter asks for: n >= 1 as given, 0 = every hardware thread
-inline int resolve_thread_count(int n)
-{
-  if(n > 0) return n;
-  const unsigned h = std::thread::hardware_concurrency();
-  return h > 0 ? int(h) : 1;
-}
-
 class Thread_pool
 {
 public:
-  /// `threads` >= 1; more than the machine runs at once are not started (the results are the
-  /// same on any number of threads)
-  explicit Thread_pool(int threads = 1) : m_threads(std::max(1, threads))
+  /// `number_of_threads` as the named parameter: n >= 1 threads, 0 every hardware thread; more
+  /// than the machine runs at once are not started (the results are the same on any number)
+  explicit Thread_pool(int number_of_threads = 1) : m_threads(resolve(number_of_threads))
   {
 #ifdef CGAL_LINKED_WITH_TBB
     // the machine's threads, or fewer under a tbb::global_control limit
@@ -67,8 +59,7 @@ public:
     m_threads = 1;
 #endif
   }
-  int threads() const { return m_threads; }
-  /// the number of scratch slots a caller of for_each_range needs
+  /// the number of scratch slots a caller of for_each_range needs (the thread count)
   int slots() const { return m_threads; }
 
   /// f(begin, end, slot) over a partition of [0, n) into ranges of about `grain` indices, on the
@@ -94,19 +85,29 @@ public:
     f(std::size_t(0), n, 0);
   }
 
-  /// the sum of f(i) over [0, n), in fixed chunks of `chunk` indices whose partial sums are
-  /// added in order: the same value on any thread count
+  /// f(c, begin, end) for the fixed chunks c = 0, 1, ... of `chunk` indices of [0, n), on the
+  /// pool's threads: per-chunk results put together in chunk order do not depend on the threads.
+  /// Returns the number of chunks.
+  template <typename F>
+  std::size_t for_each_chunk(std::size_t n, std::size_t chunk, const F& f) const
+  {
+    const std::size_t nc = (n + chunk - 1) / chunk;
+    for_each_range(nc, 1, [&](std::size_t lo, std::size_t hi, int) {
+      for(std::size_t c = lo; c < hi; ++c) f(c, c * chunk, std::min(n, (c + 1) * chunk));
+    });
+    return nc;
+  }
+
+  /// the sum of f(i) over [0, n), the chunks' partial sums added in order: the same value on
+  /// any thread count
   template <typename F>
   double sum(std::size_t n, std::size_t chunk, const F& f) const
   {
-    const std::size_t nc = (n + chunk - 1) / chunk;
-    std::vector<double> part(nc, 0.);
-    for_each_range(nc, 1, [&](std::size_t lo, std::size_t hi, int) {
-      for(std::size_t c = lo; c < hi; ++c) {
-        double s = 0.;
-        for(std::size_t i = c * chunk; i < std::min(n, (c + 1) * chunk); ++i) s += f(i);
-        part[c] = s;
-      }
+    std::vector<double> part((n + chunk - 1) / chunk, 0.);
+    for_each_chunk(n, chunk, [&](std::size_t c, std::size_t b, std::size_t e) {
+      double s = 0.;
+      for(std::size_t i = b; i < e; ++i) s += f(i);
+      part[c] = s;
     });
     double s = 0.;
     for(double x : part) s += x;
@@ -114,6 +115,12 @@ public:
   }
 
 private:
+  static int resolve(int n)
+  {
+    if(n > 0) return n;
+    const unsigned h = std::thread::hardware_concurrency();
+    return h > 0 ? int(h) : 1;
+  }
   int m_threads;
 #ifdef CGAL_LINKED_WITH_TBB
   std::unique_ptr<tbb::task_arena> m_arena;

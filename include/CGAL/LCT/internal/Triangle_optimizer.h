@@ -88,7 +88,7 @@ public:
 
   double total_energy() const
   {
-    if(parallel_flips())
+    if(this->parallel_schedule())
       return this->thread_pool().sum(m_mesh.v.size(), 4096, [this](std::size_t t) {
         if(!m_mesh.alive[t]) return 0.;
         const Local_triangle L = local(int(t));
@@ -152,9 +152,6 @@ public:
   }
   /// the parallel sweep's plug-in points (Alternating_driver::relaxation_sweep)
   static constexpr bool concurrent_relaxation = Geometry::concurrent_relaxation;
-  /// the parallel schedule of the flips, the valence pass's scan and the energy: only where the
-  /// geometry's tests may run concurrently (the plane; a surface runs the sequential schedule)
-  bool parallel_flips() const { return concurrent_relaxation && this->parallel_schedule(); }
   void reserve_relaxation_slots(int k) { if(int(m_relax_slots.size()) < k) m_relax_slots.resize(k); }
   Relaxed_vertex relax_vertex_concurrently(int a, int slot)
   {

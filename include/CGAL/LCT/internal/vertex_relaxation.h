@@ -169,25 +169,12 @@ inline double convergence_measure(std::vector<double>& moves)
   return s / double(k);
 }
 
-/// The end of a sweep: with freezing, the neighbours (`neighbors(v)`, a vector of vertices) of
-/// the vertices `wake` that moved at least `freeze_bound` become active again. Returns
-/// convergence_measure(moves).
-template <typename Neighbors>
-double end_sweep(bool do_freeze, double freeze_bound, std::vector<double>& last, std::vector<double>& moves,
-                 const std::vector<int>& wake, Neighbors neighbors)
-{
-  if(do_freeze)
-    for(int v : wake)
-      for(int x : neighbors(v))
-        if(last[x] < freeze_bound) last[x] = freeze_bound;
-  return convergence_measure(moves);
-}
-
 /// One relaxation sweep of a driver (the triangle and the tetrahedral optimizers share it): the
 /// active vertices (sweep_order), each updated by `relax(v)`, which returns its metric move,
-/// then shown to `moved(v, move)`; then end_sweep(). `order` receives the active vertices,
-/// `last` keeps the moves. Returns the convergence measure. `stop()`, asked every 64 updates,
-/// ends the sweep early (the time limit).
+/// then shown to `moved(v, move)`; with freezing, the neighbours (`neighbors(v)`, a vector of
+/// vertices) of the vertices that moved at least `freeze_bound` become active again. `order`
+/// receives the active vertices, `last` keeps the moves. Returns convergence_measure(). `stop()`,
+/// asked every 64 updates, ends the sweep early (the time limit).
 template <typename Movable, typename Relax, typename Moved, typename Neighbors, typename Stop>
 double relaxation_sweep(std::size_t n, bool do_freeze, double freeze_bound, std::vector<double>& last, std::vector<int>& order,
                         std::vector<double>& moves, bool by_octaves, std::vector<int>& keys, std::vector<int>& sorted, Movable movable,
@@ -205,7 +192,11 @@ double relaxation_sweep(std::size_t n, bool do_freeze, double freeze_bound, std:
     moved(v, d);
     if(do_freeze && d >= freeze_bound) wake.push_back(v);
   }
-  return end_sweep(do_freeze, freeze_bound, last, moves, wake, neighbors);
+  if(do_freeze)
+    for(int v : wake)
+      for(int x : neighbors(v))
+        if(last[x] < freeze_bound) last[x] = freeze_bound;
+  return convergence_measure(moves);
 }
 
 /// A vertex update of a parallel sweep: its metric move, whether the update ran (the vertex has a
@@ -228,7 +219,6 @@ struct Block_schedule
 {
   std::vector<int> colour_start, block_start; // per colour: its first rank; per block rank: its first vertex in order
   std::vector<int> colour, rank, sorted;      // per block: its colour, its rank by (colour, index); a buffer
-  std::vector<std::vector<int>> adjacent;
   int n_blocks = -1;                          // of the current colouring (-1: none)
 
   /// schedules `order`: the colouring of the last call is kept when the block count is the same
@@ -262,7 +252,7 @@ struct Block_schedule
   void colour_blocks(int nb, int block_size, ForEachCell for_each_cell)
   {
     n_blocks = nb;
-    adjacent.assign(std::size_t(nb), {});
+    std::vector<std::vector<int>> adjacent(static_cast<std::size_t>(nb));
     std::vector<long long> pairs;
     for_each_cell([&](const int* v, int k) {
       for(int i = 0; i < k; ++i)
@@ -313,8 +303,8 @@ struct Block_schedule
 /// `relax(v, slot)` (a Relaxed_vertex; `slot` names the thread's scratch). The mesh is the one
 /// the colours and blocks give one after the other on one thread, whatever the thread count.
 /// Then, in the schedule's order, `moved(v, move)` and `counted(r)`, and the wake-up and the
-/// convergence measure of end_sweep() (`neighbors(v, slot)` as vertex_neighbors on the scratch of
-/// `slot`). `stop()` is asked before each colour.
+/// convergence measure of relaxation_sweep() (`neighbors(v, slot)` as vertex_neighbors on the
+/// scratch of `slot`). `stop()` is asked before each colour.
 template <typename Pool, typename Movable, typename Relax, typename Moved, typename Counted, typename Neighbors,
           typename ForEachCell, typename ForEachChangedCell, typename Stop>
 double block_relaxation_sweep(Pool& pool, std::size_t n, int block_size, bool do_freeze, double freeze_bound,
@@ -351,7 +341,7 @@ double block_relaxation_sweep(Pool& pool, std::size_t n, int block_size, bool do
     moved(v, d);
     if(do_freeze && d >= freeze_bound) wake.push_back(v);
   }
-  // the wake-up of end_sweep(): the neighbours gathered on the threads (`neighbors(v, slot)`),
+  // the wake-up of relaxation_sweep(): the neighbours gathered on the threads (`neighbors(v, slot)`),
   // then raised in one thread (the same value whatever the order)
   if(do_freeze && !wake.empty()) {
     std::vector<std::vector<int>> woken(std::size_t(pool.slots()));

@@ -13,7 +13,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <mutex>
 #include <vector>
 
 namespace CGAL {
@@ -34,7 +33,7 @@ std::size_t Triangle_optimizer<Geometry>::flip_pass(bool only_moved)
       if(m.alive[t])
         for(int i = 0; i < 3; ++i)
           if(m.n[t][i] > t && m.eseg[t][i] < 0) stack.emplace_back(t, i);
-  } else if(parallel_flips()) {
+  } else if(this->parallel_schedule()) {
     collect_moved_edges();
   } else {
     m_tri_stamp.resize(m.v.size(), 0);
@@ -59,7 +58,7 @@ std::size_t Triangle_optimizer<Geometry>::flip_pass(bool only_moved)
       }
   }
   m_moved.clear();
-  if(parallel_flips()) return flip_rounds();
+  if(this->parallel_schedule()) return flip_rounds();
   std::size_t nf = 0;
   const std::size_t cap = 50 * m.number_of_triangles() + 1000;
   std::size_t visited = 0;
@@ -104,18 +103,13 @@ void Triangle_optimizer<Geometry>::collect_moved_edges()
   };
   out.clear();
   if(16 * m_moved.size() > m.number_of_triangles()) {
-    // ranges of triangles, each range's edges in slot order, the ranges put together in order
-    std::vector<std::pair<std::size_t, std::vector<std::pair<int, int>>>> parts;
-    std::mutex parts_mutex;
-    this->thread_pool().for_each_range(m.v.size(), 4096, [&](std::size_t b, std::size_t e, int) {
-      std::vector<std::pair<int, int>> o;
+    // chunks of triangles, each chunk's edges in slot order, the chunks put together in order
+    std::vector<std::vector<std::pair<int, int>>> parts((m.v.size() + 4095) / 4096);
+    this->thread_pool().for_each_chunk(m.v.size(), 4096, [&](std::size_t c, std::size_t b, std::size_t e) {
       for(std::size_t t = b; t < e; ++t)
-        if(collected(int(t))) edges_of(int(t), o);
-      std::lock_guard<std::mutex> lock(parts_mutex);
-      parts.emplace_back(b, std::move(o));
+        if(collected(int(t))) edges_of(int(t), parts[c]);
     });
-    std::sort(parts.begin(), parts.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-    for(const auto& p : parts) out.insert(out.end(), p.second.begin(), p.second.end());
+    for(const auto& p : parts) out.insert(out.end(), p.begin(), p.end());
   } else {
     std::vector<int>& tris = m_star2;
     tris.clear();
@@ -128,7 +122,7 @@ void Triangle_optimizer<Geometry>::collect_moved_edges()
     tris.erase(std::unique(tris.begin(), tris.end()), tris.end());
     for(int t : tris) edges_of(t, out);
   }
-  for(int a : m_moved) if(a < int(m_vertex_flag.size())) m_vertex_flag[a] = 0;
+  for(int a : m_moved) m_vertex_flag[a] = 0;
 }
 
 /// The parallel schedule's flips (number_of_threads >= 2): rounds over the candidate edges in
@@ -263,7 +257,7 @@ std::size_t Triangle_optimizer<Geometry>::valence_flip_pass()
   // walk over all of them reads the mesh at random.
   std::vector<int>& order = m_age_order;
   auto has_gain = [&](int t) { return m.alive[t] && (gain(t, 0) > 0 || gain(t, 1) > 0 || gain(t, 2) > 0); };
-  if(parallel_flips()) {
+  if(this->parallel_schedule()) {
     // the same triangles, tested on the threads
     m_flip_ok.assign(m.v.size(), 0);
     this->thread_pool().for_each_range(m.v.size(), 4096, [&](std::size_t lo, std::size_t hi, int) {
