@@ -19,6 +19,7 @@
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 #include <CGAL/Real_timer.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -59,6 +60,8 @@ static void usage(std::ostream& os)
         "  --svg OUT.svg, --png OUT.png  picture of the result, triangles coloured by xi (blue 0 .. red 1),\n"
         "                          feature edges in magenta (PNG through rsvg-convert; the SVG is kept)\n"
         "  --view X,Y,Z            direction towards the camera of the picture (default 1,0.7,1.3)\n"
+        "  --colour-by xi|distance the picture's colour: xi (default), or the distance to the reference\n"
+        "                          (log10 of distance / bounding-box diagonal, red at D_H, blue 100x below)\n"
         "  --quiet                 no progress output\n"
         "  --version               print the version and exit\n";
 }
@@ -86,6 +89,7 @@ int main(int argc, char** argv)
 {
   std::string reference_file, initial_file, out_file, report_file, sol_file, svg_file, png_file;
   Eigen::Vector3d view(1.0, 0.7, 1.3);
+  bool colour_by_distance = false;
   std::size_t vertices = 0;
   double L = 1., beta = 1.3, angle = 60., tol = -1., time_limit = 0.;
   double convergence = 0.02, guard = 0.3, valence_tol = 1.0, min_q = 0.7;
@@ -125,6 +129,12 @@ int main(int argc, char** argv)
       else if(a == "--metric-out") sol_file = next();
       else if(a == "--svg") svg_file = next();
       else if(a == "--png") png_file = next();
+      else if(a == "--colour-by") {
+        const std::string c = next();
+        if(c == "distance") colour_by_distance = true;
+        else if(c == "xi") colour_by_distance = false;
+        else throw Invalid_input_error("--colour-by expects xi or distance, got '" + c + "'");
+      }
       else if(a == "--view") {
         const std::string v = next();
         std::size_t c1 = v.find(','), c2 = c1 == std::string::npos ? c1 : v.find(',', c1 + 1);
@@ -191,13 +201,28 @@ int main(int argc, char** argv)
       CGAL::LCT::IO::Surface_render_options ro;
       ro.view = view;
       ro.title = "xi (metric quality)";
+      std::vector<double> values = r.triangle_xi;
+      if(colour_by_distance) {
+        // per triangle, the larger one-sided distance it carries; red at D_H, blue two decades below
+        values = CGAL::LCT::triangle_distances_to_reference(p, f, metric.reference());
+        std::vector<double> sorted = values;
+        std::sort(sorted.begin(), sorted.end());
+        if(!sorted.empty())
+          std::cout << "  distance to the reference per triangle (/ diagonal): median " << sorted[sorted.size() / 2]
+                    << ", 99% below " << sorted[std::min(sorted.size() - 1, sorted.size() * 99 / 100)] << ", 99.9% below "
+                    << sorted[std::min(sorted.size() - 1, sorted.size() * 999 / 1000)] << ", max " << sorted.back() << "\n";
+        for(double& x : values) x = std::log10(std::max(x, 1e-16));
+        ro.value_max = values.empty() ? 0. : *std::max_element(values.begin(), values.end());
+        ro.value_min = ro.value_max - 2.;
+        ro.title = "log10(distance to the reference / diagonal)";
+      }
       std::vector<int> index(mesh.number_of_vertices() + mesh.number_of_removed_vertices(), -1); // as to_arrays()
       int k = 0;
       for(auto v : mesh.vertices()) index[v.idx()] = k++;
       for(auto e : mesh.edges())
         if(ecm[e]) ro.feature_edges.push_back({index[mesh.vertex(e, 0).idx()], index[mesh.vertex(e, 1).idx()]});
-      if(!svg_file.empty()) CGAL::LCT::IO::write_surface_svg(svg_file, p, f, r.triangle_xi, ro);
-      if(!png_file.empty()) CGAL::LCT::IO::write_surface_png(png_file, p, f, r.triangle_xi, ro);
+      if(!svg_file.empty()) CGAL::LCT::IO::write_surface_svg(svg_file, p, f, values, ro);
+      if(!png_file.empty()) CGAL::LCT::IO::write_surface_png(png_file, p, f, values, ro);
     }
     if(!report_file.empty()) {
       std::ofstream os(report_file);

@@ -11,6 +11,7 @@
 #include "lct_test_tools.h"
 #include "test_meshes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -474,6 +475,51 @@ TEST(SurfaceRemeshing_, ErrorControlFindsADentBridgedByATriangle)
   EXPECT_LT(std::sqrt(worst), 1.5 * eps);
 }
 
+TEST(SurfaceQuality_, TriangleDistancesShowWhereTheMeshBridgesADent)
+{
+  using namespace CGAL::LCT::internal;
+  // the reference: the unit square with a dent of depth 0.05 and width 0.015 at (0.40, 0.45), on
+  // 101 x 101 vertices; the mesh: the flat grid of 3 x 3 cells, one of whose triangles bridges the dent
+  const P3 dent(0.40, 0.45, 0.);
+  auto grid = [&](int n, bool dented, std::vector<P3>& p, Faces& f) {
+    for(int j = 0; j <= n; ++j)
+      for(int i = 0; i <= n; ++i) {
+        const double x = double(i) / n, y = double(j) / n;
+        const double r2 = (x - dent[0]) * (x - dent[0]) + (y - dent[1]) * (y - dent[1]);
+        p.emplace_back(x, y, dented ? -0.05 * std::exp(-r2 / (2. * 0.015 * 0.015)) : 0.);
+      }
+    for(int j = 0; j < n; ++j)
+      for(int i = 0; i < n; ++i) {
+        const int a = j * (n + 1) + i;
+        f.push_back({{a, a + 1, a + n + 2}});
+        f.push_back({{a, a + n + 2, a + n + 1}});
+      }
+  };
+  std::vector<P3> rp, p;
+  Faces rf, f;
+  grid(100, true, rp, rf);
+  grid(3, false, p, f);
+  const Reference_surface R(rp, rf);
+  const std::vector<double> d = CGAL::LCT::triangle_distances_to_reference(p, f, R);
+  ASSERT_EQ(d.size(), f.size());
+  const Uniform_3 metric{Eigen::Matrix3d::Identity()};
+  const auto r = CGAL::LCT::compute_quality_report_surface(p, f, metric, &R);
+  const std::size_t worst = std::size_t(std::max_element(d.begin(), d.end()) - d.begin());
+  EXPECT_NEAR(d[worst], r.hausdorff, 1e-12) << "the largest value is the report's D_H";
+  EXPECT_NEAR(d[worst] * R.bbox_diagonal(), 0.05, 0.005) << "the dent's depth";
+  // the worst triangle is the one over the dent, and it alone is far
+  const P3 a = p[f[worst][0]], b = p[f[worst][1]], c = p[f[worst][2]];
+  auto side = [](const P3& u, const P3& v, const P3& w) { return (v[0] - u[0]) * (w[1] - u[1]) - (v[1] - u[1]) * (w[0] - u[0]); };
+  EXPECT_GE(side(a, b, dent) * side(a, b, c), 0.);
+  EXPECT_GE(side(b, c, dent) * side(b, c, a), 0.);
+  EXPECT_GE(side(c, a, dent) * side(c, a, b), 0.);
+  EXPECT_EQ(std::count_if(d.begin(), d.end(), [&](double x) { return x > 0.1 * d[worst]; }), 1);
+  EXPECT_THROW(CGAL::LCT::triangle_distances_to_reference(p, f, R, 0), CGAL::LCT::Invalid_input_error);
+  Faces bad = f;
+  bad[0][1] = int(p.size());
+  EXPECT_THROW(CGAL::LCT::triangle_distances_to_reference(p, bad, R), CGAL::LCT::Invalid_input_error);
+}
+
 TEST(SurfaceRemeshing_, TangentStepMatchesFiniteDifferencesOfThe3DEnergy)
 {
   // a planar star in a tilted plane: the star expressed in the vertex's tangent frame with the
@@ -648,6 +694,16 @@ TEST(SurfaceRemeshing_, ToolRemeshesFertilitySmallAndRejectsBadFiles)
     EXPECT_NE(pic.find("xi (metric quality)"), std::string::npos);
     EXPECT_GT(std::count(pic.begin(), pic.end(), '\n'), 1000) << "about half of 4000 triangles drawn";
   }
+  {
+    // the picture coloured by the distance to the reference (issue 16, item 1)
+    ASSERT_EQ(run_surface_tool("--reference " + data + "fertility_small.off --vertices 1000 --colour-by distance --svg " + out +
+                               "_d.svg --view 0,0,1"), 0);
+    std::ifstream svg(out + "_d.svg");
+    const std::string pic((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
+    EXPECT_NE(pic.find("log10(distance to the reference / diagonal)"), std::string::npos);
+    EXPECT_GT(std::count(pic.begin(), pic.end(), '\n'), 500);
+  }
+  EXPECT_EQ(run_surface_tool("--reference " + data + "fertility_small.off --colour-by chi"), 2);
   EXPECT_EQ(run_surface_tool("--reference " + data + "fertility_small.off --view 0,0"), 2);
   EXPECT_EQ(run_surface_tool("--reference " + data + "fertility_small.off --view 0,0,0"), 2);
   // bad input: exit 2

@@ -71,6 +71,62 @@ inline double one_sided_distance(const std::vector<Vec<3>>& p, const std::vector
 
 /*!
   \ingroup PkgLCTRef
+  Where a surface mesh (`points`, `faces`) is far from `reference`: for each triangle, the larger
+  of the two one-sided distances it carries, relative to the reference's bounding-box diagonal:
+  the distance to the reference of the samples of the triangle (a barycentric grid of `n` per
+  side), and the distance to the triangle of the samples of the reference (the same grid on its
+  triangles) whose closest point on the mesh lies in it. The largest value is the report's \f$ D_H \f$
+  (`compute_quality_report_surface()`, same samples). For `lct_remesh_surface --colour-by distance`.
+  \throws Invalid_input_error on a vertex index out of range or `n < 1`.
+*/
+inline std::vector<double> triangle_distances_to_reference(const std::vector<Eigen::Vector3d>& points,
+                                                           const std::vector<std::array<int, 3>>& faces,
+                                                           const internal::Reference_surface& reference, int n = 4)
+{
+  if(n < 1) throw Invalid_input_error("triangle_distances_to_reference: n must be at least 1");
+  for(std::size_t t = 0; t < faces.size(); ++t)
+    for(int v : faces[t])
+      if(v < 0 || v >= int(points.size()))
+        throw Invalid_input_error("triangle_distances_to_reference: face " + std::to_string(t) + " has a vertex index out of range");
+  std::vector<double> d2(faces.size(), 0.);
+  for(std::size_t t = 0; t < faces.size(); ++t) {
+    const auto& f = faces[t];
+    for(int i = 0; i <= n; ++i)
+      for(int j = 0; j <= n - i; ++j) {
+        const double u = double(i) / n, v = double(j) / n;
+        const Eigen::Vector3d x = (1. - u - v) * points[f[0]] + u * points[f[1]] + v * points[f[2]];
+        d2[t] = std::max(d2[t], reference.squared_distance(x));
+      }
+  }
+  // the other direction: the mesh's own AABB tree; a degenerate triangle is not in it (Reference_surface
+  // skips them), so the indices of its faces are mapped back through the kept ones
+  const internal::Reference_surface mesh(points, faces);
+  std::vector<int> kept;
+  for(std::size_t t = 0; t < faces.size(); ++t) {
+    const Eigen::Vector3d a = points[faces[t][0]], b = points[faces[t][1]], c = points[faces[t][2]];
+    typedef internal::Reference_surface::K K;
+    const K::Triangle_3 tr(K::Point_3(a[0], a[1], a[2]), K::Point_3(b[0], b[1], b[2]), K::Point_3(c[0], c[1], c[2]));
+    if(!tr.is_degenerate()) kept.push_back(int(t));
+  }
+  const auto& rp = reference.points();
+  for(const auto& f : reference.faces())
+    for(int i = 0; i <= n; ++i)
+      for(int j = 0; j <= n - i; ++j) {
+        const double u = double(i) / n, v = double(j) / n;
+        const Eigen::Vector3d x = (1. - u - v) * rp[f[0]] + u * rp[f[1]] + v * rp[f[2]];
+        const auto L = mesh.locate(x);
+        if(L.face < 0 || L.face >= int(kept.size())) continue;
+        double& e = d2[std::size_t(kept[std::size_t(L.face)])];
+        e = std::max(e, (L.point - x).squaredNorm());
+      }
+  const double diag = reference.bbox_diagonal();
+  std::vector<double> out(faces.size());
+  for(std::size_t t = 0; t < faces.size(); ++t) out[t] = std::sqrt(d2[t]) / diag;
+  return out;
+}
+
+/*!
+  \ingroup PkgLCTRef
   The report of the surface (`points`, `faces`) under `metric` (3x3 tensors evaluated at the
   vertices); with `reference`, the Hausdorff distance to it.
 */
