@@ -267,6 +267,67 @@ double distance_to_cube_edges(const P3& x)
 }
 } // namespace
 
+TEST(SurfaceFeatures_, ChainsGoOnThroughWeakerStretchesOfTheirCrease)
+{
+  using namespace CGAL::LCT::internal;
+  // a roof over [0, 20] x [-2, 2]: z = -s(x) |y|, ridge along y = 0. Its dihedral angle is 2 atan(s):
+  // 70 degrees on the first and last 3 ridge edges, 44 between them (a rim whose bend varies
+  // around the feature angle, 60)
+  auto roof = [](double weak_slope, std::vector<P3>& p, Faces& f) {
+    const int n = 20;
+    for(int i = 0; i <= n; ++i)
+      for(int j = -2; j <= 2; ++j) {
+        const double s = (i <= 3 || i >= n - 3) ? std::tan(35. * M_PI / 180.) : weak_slope;
+        p.emplace_back(double(i), double(j), -s * std::abs(double(j)));
+      }
+    for(int i = 0; i < n; ++i)
+      for(int j = 0; j < 4; ++j) {
+        const int a = i * 5 + j;
+        f.push_back({{a, a + 5, a + 6}});
+        f.push_back({{a, a + 6, a + 1}});
+      }
+  };
+  auto ridge_edges = [](const std::set<Edge_key>& e) {
+    int k = 0;
+    for(int i = 0; i < 20; ++i) k += int(e.count(edge_key(i * 5 + 2, (i + 1) * 5 + 2)));
+    return k;
+  };
+  std::vector<P3> p;
+  Faces f;
+  roof(std::tan(22. * M_PI / 180.), p, f);
+  EXPECT_EQ(ridge_edges(detect_feature_edges(p, f, 60.)), 20) << "the whole ridge is one chain";
+  // the weak stretch bent by 24 degrees only (less than 0.45 x 60 = 27): the strong pieces hang free and go
+  p.clear();
+  f.clear();
+  roof(std::tan(12. * M_PI / 180.), p, f);
+  EXPECT_EQ(ridge_edges(detect_feature_edges(p, f, 60.)), 0);
+
+  // the rules of the extension, in the plane: the chain 0-1-2 ends at 2
+  const std::vector<P3> q = {P3(0, 0, 0), P3(1, 0, 0), P3(2, 0, 0), P3(3, 0, 0), P3(3, 0.5, 0), P3(3, -1, 0), P3(2.2, 0.5, 0), P3(3, 0.18, 0)};
+  const auto deg = [](double a) { return std::cos(a * M_PI / 180.); };
+  auto extend = [&](std::map<int, std::vector<int>> weak, std::set<Edge_key> chain) {
+    extend_feature_chains(q, weak, chain, deg(25.), deg(45.));
+    return chain;
+  };
+  const std::set<Edge_key> chain = {edge_key(0, 1), edge_key(1, 2)};
+  // the straightest weak edge is taken (2-3, not 2-7 which turns by 10 degrees)
+  auto e = extend({{2, {7, 3}}, {3, {2}}, {7, {2}}}, chain);
+  EXPECT_TRUE(e.count(edge_key(2, 3)));
+  EXPECT_FALSE(e.count(edge_key(2, 7)));
+  // a turn beyond 25 degrees (2-4: 26.6) is not followed
+  e = extend({{2, {4}}, {4, {2}}}, chain);
+  EXPECT_EQ(e.size(), 2u);
+  // arriving at another chain (3-6) at a wedge of 32 degrees: refused; at 3-5 (90 degrees): taken
+  std::set<Edge_key> two = chain;
+  two.insert(edge_key(3, 6));
+  e = extend({{2, {3}}, {3, {2}}}, two);
+  EXPECT_FALSE(e.count(edge_key(2, 3)));
+  two = chain;
+  two.insert(edge_key(3, 5));
+  e = extend({{2, {3}}, {3, {2}}}, two);
+  EXPECT_TRUE(e.count(edge_key(2, 3)));
+}
+
 TEST(SurfaceRemeshing_, CubeKeepsItsFeaturesAndCorners)
 {
   namespace PMP = CGAL::Polygon_mesh_processing;

@@ -10,6 +10,7 @@
 // corners; border edges of an open surface are features too) and export.
 
 #include <CGAL/LCT/internal/Triangle_mesh.h>
+#include <CGAL/LCT/internal/defaults.h>
 #include <CGAL/LCT/Exceptions.h>
 
 #include <algorithm>
@@ -80,9 +81,50 @@ inline void prune_dangling_feature_chains(std::set<Edge_key>& features, const st
   }
 }
 
+/// Hysteresis on the feature chains (as Canny's edge tracing): from each free end of a chain, the
+/// chain goes on through the edge `weak` lists at that vertex (edges bent less than the feature
+/// angle, but by at least `weak_cos`) that turns least from the chain's last edge, if it turns by
+/// at most `max_turn_cos` and does not meet another chain's edge at its far end at a wedge
+/// narrower than `min_wedge_cos`; repeated until no end goes on. A crease whose dihedral angle
+/// varies along it around the feature angle (a scanned or coarsely tessellated rim: the hand's
+/// wrist, 41-57 degrees where the feature angle is 60) is then one chain instead of a few pieces
+/// that prune_dangling_feature_chains drops; weak edges never start a chain.
+inline void extend_feature_chains(const std::vector<Vec<3>>& p, const std::map<int, std::vector<int>>& weak,
+                                  std::set<Edge_key>& features, double max_turn_cos, double min_wedge_cos)
+{
+  for(bool added = true; added;) {
+    added = false;
+    std::map<int, std::vector<int>> adj;
+    for(const auto& e : features) { adj[e.first].push_back(e.second); adj[e.second].push_back(e.first); }
+    for(const auto& kv : adj) {
+      if(kv.second.size() != 1) continue;
+      const int v = kv.first;
+      const auto w_it = weak.find(v);
+      if(w_it == weak.end()) continue;
+      const Vec<3> d = (p[v] - p[kv.second[0]]).normalized();
+      int best = -1;
+      double best_cos = max_turn_cos;
+      for(int w : w_it->second) {
+        if(features.count(edge_key(v, w))) continue;
+        const double c = d.dot((p[w] - p[v]).normalized());
+        if(!(c > best_cos)) continue;
+        bool narrow = false;
+        const auto a_it = adj.find(w);
+        if(a_it != adj.end())
+          for(int x : a_it->second) narrow = narrow || (p[v] - p[w]).normalized().dot((p[x] - p[w]).normalized()) > min_wedge_cos;
+        if(narrow) continue;
+        best_cos = c;
+        best = w;
+      }
+      if(best >= 0) { features.insert(edge_key(v, best)); added = true; }
+    }
+  }
+}
+
 /// edges whose two face normals make an angle of at least `angle_deg` (CGAL's detect_sharp_edges
-/// convention), plus border edges; free-hanging chains of fewer than `min_dangling_chain` sharp
-/// edges are dropped (see prune_dangling_feature_chains)
+/// convention), plus border edges; the chains are continued through the weaker creases that carry
+/// them on (extend_feature_chains, with the defaults feature_chain_*); free-hanging chains of fewer
+/// than `min_dangling_chain` edges are dropped (see prune_dangling_feature_chains)
 inline std::set<Edge_key> detect_feature_edges(const std::vector<Vec<3>>& p, const std::vector<std::array<int, 3>>& f,
                                                double angle_deg, int min_dangling_chain = 5)
 {
@@ -91,12 +133,22 @@ inline std::set<Edge_key> detect_feature_edges(const std::vector<Vec<3>>& p, con
     for(int k = 0; k < 3; ++k) ef[edge_key(f[t][k], f[t][(k + 1) % 3])].push_back(t);
   auto normal = [&](int t) { return Vec<3>((p[f[t][1]] - p[f[t][0]]).cross(p[f[t][2]] - p[f[t][0]]).normalized()); };
   const double c = std::cos(angle_deg * M_PI / 180.);
+  const double c_weak = std::cos(defaults::feature_chain_weak_share * angle_deg * M_PI / 180.);
   std::set<Edge_key> out, border;
+  std::map<int, std::vector<int>> weak;
   for(const auto& kv : ef) {
     if(kv.second.size() == 1) { out.insert(kv.first); border.insert(kv.first); continue; }
-    if(kv.second.size() == 2 && angle_deg > 0 && angle_deg < 180 && normal(kv.second[0]).dot(normal(kv.second[1])) <= c)
+    if(kv.second.size() != 2 || !(angle_deg > 0 && angle_deg < 180)) continue;
+    const double nn = normal(kv.second[0]).dot(normal(kv.second[1]));
+    if(nn <= c) {
       out.insert(kv.first);
+    } else if(nn <= c_weak) {
+      weak[kv.first.first].push_back(kv.first.second);
+      weak[kv.first.second].push_back(kv.first.first);
+    }
   }
+  extend_feature_chains(p, weak, out, std::cos(defaults::feature_chain_turn * M_PI / 180.),
+                        std::cos(defaults::feature_chain_wedge * M_PI / 180.));
   prune_dangling_feature_chains(out, border, min_dangling_chain);
   return out;
 }

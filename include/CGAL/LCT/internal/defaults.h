@@ -44,6 +44,13 @@ constexpr double post_pass_share = 0.1;            // of time_limit, kept for th
 // ---- surfaces
 constexpr double surface_geometric_tolerance = 1e-4; // relative to the bounding-box diagonal
 constexpr double feature_angle = 60.;                 // degrees (surfaces and volumes)
+// feature chains are continued through the weaker creases that carry them on (detect_feature_edges):
+// an edge bent by at least this share of the feature angle, turning at most feature_chain_turn from
+// the chain, and not meeting another chain's edge at less than feature_chain_wedge (internal;
+// measured on the hand, the rocker arm, fandisk and fertility: see the manual, Surface fidelity)
+constexpr double feature_chain_weak_share = 0.45;
+constexpr double feature_chain_turn = 25.;  // degrees
+constexpr double feature_chain_wedge = 45.; // degrees
 
 // ---- volumes
 constexpr double volume_target_edge_length = 1.07; // calibrated on Figs. 14 and 15 (see the manual)
