@@ -47,15 +47,22 @@ inline double loop_area(const Polygon_loop_2& l)
   return 0.5 * a;
 }
 
-/// Check a polygonal domain: at least one loop, loops of >= 3 distinct points, finite coordinates,
-/// no two segments intersecting except consecutive ones at their shared end, non-zero area.
-inline void validate_polygon_domain(const std::vector<Polygon_loop_2>& loops)
+typedef Exact_predicates_inexact_constructions_kernel Domain_kernel_2;
+
+/// a boundary segment of a polygonal domain: segment `idx` of loop `loop` (of `n` segments)
+struct Boundary_segment_2
 {
-  typedef Exact_predicates_inexact_constructions_kernel K;
-  if(loops.empty()) throw Invalid_input_error("empty domain: no boundary loop given");
-  struct S { K::Segment_2 s; std::size_t loop, idx, n; };
-  std::vector<S> segs;
-  double total = 0;
+  Domain_kernel_2::Segment_2 s;
+  std::size_t loop, idx, n;
+};
+
+/// the segments of the loops, checked: >= 3 vertices per loop, finite coordinates, no two
+/// consecutive vertices equal; `total` receives the sum of the loops' absolute areas
+inline std::vector<Boundary_segment_2> polygon_domain_segments(const std::vector<Polygon_loop_2>& loops, double& total)
+{
+  typedef Domain_kernel_2 K;
+  std::vector<Boundary_segment_2> segs;
+  total = 0;
   for(std::size_t L = 0; L < loops.size(); ++L) {
     const auto& l = loops[L];
     if(l.size() < 3)
@@ -74,21 +81,20 @@ inline void validate_polygon_domain(const std::vector<Polygon_loop_2>& loops)
     }
     total += std::abs(loop_area(l));
   }
-  // Near-degenerate boundaries, which the exact predicates below accept: a corner where the
-  // boundary folds back (a spike of zero width: its two edges nearly parallel and pointing the
-  // same way), or a corner within a hair of a non-adjacent segment (a gap of zero width). Their
-  // corners are kept, so the mesh would need a triangle of zero area in doubles there. "Nearly":
-  // an angle below `fold_tolerance` radians, a distance below `fold_tolerance` times the
-  // bounding-box diagonal (found by fuzzing: three corners on one ray of a star polygon).
-  const double fold_tolerance = 1e-9;
-  auto g = [](double x) { char buf[32]; std::snprintf(buf, sizeof buf, "%.3g", x); return std::string(buf); };
-  double diag = 0;
-  {
-    Vec<2> lo = loops[0][0], hi = loops[0][0];
-    for(const auto& l : loops)
-      for(const auto& p : l) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
-    diag = (hi - lo).norm();
-  }
+  return segs;
+}
+
+inline std::string domain_g3(double x)
+{
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return std::string(buf);
+}
+
+/// no corner where the boundary folds back: its two edges at an angle below `fold_tolerance`
+/// radians (a spike of zero width)
+inline void check_boundary_folds(const std::vector<Polygon_loop_2>& loops, double fold_tolerance)
+{
   for(std::size_t L = 0; L < loops.size(); ++L) {
     const auto& l = loops[L];
     for(std::size_t i = 0; i < l.size(); ++i) {
@@ -98,30 +104,35 @@ inline void validate_polygon_domain(const std::vector<Polygon_loop_2>& loops)
       if(angle < fold_tolerance)
         throw Invalid_input_error("degenerate boundary: loop " + std::to_string(L) + " folds back at vertex " +
                                   std::to_string(i) + " (its edges to vertices " + std::to_string(ip) + " and " +
-                                  std::to_string(in) + " make an angle of " + g(angle) +
+                                  std::to_string(in) + " make an angle of " + domain_g3(angle) +
                                   " rad, a spike of zero width)");
     }
   }
-  const double gap_tolerance = fold_tolerance * diag;
+}
+
+/// no two segments intersecting except consecutive ones at their shared end, and no two
+/// non-consecutive ones closer than `gap_tolerance` (bounding-box filtered all-pairs test)
+inline void check_boundary_segment_pairs(const std::vector<Boundary_segment_2>& segs, double gap_tolerance)
+{
+  typedef Domain_kernel_2 K;
   auto point_segment_distance = [](const Vec<2>& p, const Vec<2>& a, const Vec<2>& b) {
     const Vec<2> e = b - a;
     const double t = std::clamp((p - a).dot(e) / e.squaredNorm(), 0., 1.);
     return (p - (a + t * e)).norm();
   };
   auto as_vec = [](const K::Point_2& p) { return Vec<2>(p.x(), p.y()); };
-  // bounding-box filtered all-pairs intersection test
   std::vector<std::size_t> order(segs.size());
   for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
     return segs[x].s.bbox().xmin() < segs[y].s.bbox().xmin();
   });
   for(std::size_t oi = 0; oi < order.size(); ++oi) {
-    const S& A = segs[order[oi]];
+    const Boundary_segment_2& A = segs[order[oi]];
     const Bbox_2 sa = A.s.bbox();
     const Bbox_2 ba(sa.xmin() - gap_tolerance, sa.ymin() - gap_tolerance, sa.xmax() + gap_tolerance,
                     sa.ymax() + gap_tolerance);
     for(std::size_t oj = oi + 1; oj < order.size(); ++oj) {
-      const S& B = segs[order[oj]];
+      const Boundary_segment_2& B = segs[order[oj]];
       const Bbox_2 bb = B.s.bbox();
       if(bb.xmin() > ba.xmax()) break;
       if(!do_overlap(ba, bb)) continue;
@@ -146,13 +157,16 @@ inline void validate_polygon_domain(const std::vector<Polygon_loop_2>& loops)
       if(gap < gap_tolerance)
         throw Invalid_input_error("degenerate boundary: segment " + std::to_string(A.idx) + " of loop " +
                                   std::to_string(A.loop) + " and segment " + std::to_string(B.idx) + " of loop " +
-                                  std::to_string(B.loop) + " are " + g(gap) +
+                                  std::to_string(B.loop) + " are " + domain_g3(gap) +
                                   " apart, a gap of zero width (below 1e-9 of the domain's size)");
     }
   }
-  if(!(total > 0)) throw Invalid_input_error("zero-area domain");
-  // nesting: loops 1.. are holes of loop 0: inside it, and not inside one another
-  // (the loops do not intersect, so testing one vertex of each loop is enough)
+}
+
+/// loops 1.. are holes of loop 0: inside it, and not inside one another (the loops do not
+/// intersect, so testing one vertex of each loop is enough)
+inline void check_loop_nesting(const std::vector<Polygon_loop_2>& loops)
+{
   auto inside = [](const Vec<2>& p, const Polygon_loop_2& l) {
     bool in = false;
     for(std::size_t i = 0, j = l.size() - 1; i < l.size(); j = i++)
@@ -170,6 +184,30 @@ inline void validate_polygon_domain(const std::vector<Polygon_loop_2>& loops)
         throw Invalid_input_error("boundary loop " + std::to_string(L) + " lies inside the hole " + std::to_string(K) +
                                   " (islands inside holes are not supported)");
   }
+}
+
+/// Check a polygonal domain: at least one loop, loops of >= 3 distinct points, finite coordinates,
+/// no two segments intersecting except consecutive ones at their shared end, non-zero area.
+inline void validate_polygon_domain(const std::vector<Polygon_loop_2>& loops)
+{
+  if(loops.empty()) throw Invalid_input_error("empty domain: no boundary loop given");
+  double total = 0;
+  const std::vector<Boundary_segment_2> segs = polygon_domain_segments(loops, total);
+  // Near-degenerate boundaries, which the exact predicates below accept: a corner where the
+  // boundary folds back (a spike of zero width: its two edges nearly parallel and pointing the
+  // same way), or a corner within a hair of a non-adjacent segment (a gap of zero width). Their
+  // corners are kept, so the mesh would need a triangle of zero area in doubles there. "Nearly":
+  // an angle below `fold_tolerance` radians, a distance below `fold_tolerance` times the
+  // bounding-box diagonal (found by fuzzing: three corners on one ray of a star polygon).
+  const double fold_tolerance = 1e-9;
+  Vec<2> lo = loops[0][0], hi = loops[0][0];
+  for(const auto& l : loops)
+    for(const auto& p : l) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
+  const double diag = (hi - lo).norm();
+  check_boundary_folds(loops, fold_tolerance);
+  check_boundary_segment_pairs(segs, fold_tolerance * diag);
+  if(!(total > 0)) throw Invalid_input_error("zero-area domain");
+  check_loop_nesting(loops);
 }
 
 /// Split every boundary segment into pieces of metric length about `target` (at least one piece).
@@ -216,6 +254,44 @@ discretise_boundary(const std::vector<Polygon_loop_2>& loops, const MetricField&
   return out;
 }
 
+/// the nesting level of every face of `cdt` in its face info (CGAL's polygon_triangulation
+/// example): 0 outside, +1 across each constrained edge; the domain is the odd levels
+template <typename CDT>
+void mark_nesting_levels(CDT& cdt)
+{
+  typedef typename CDT::Face_handle Face_handle;
+  typedef typename CDT::Edge Edge;
+  for(auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info() = -1;
+  std::list<Edge> border;
+  auto mark = [&](Face_handle start, int index) {
+    if(start->info() != -1) return;
+    std::list<Face_handle> queue;
+    queue.push_back(start);
+    while(!queue.empty()) {
+      Face_handle fh = queue.front();
+      queue.pop_front();
+      if(fh->info() == -1) {
+        fh->info() = index;
+        for(int i = 0; i < 3; i++) {
+          Edge e(fh, i);
+          Face_handle n = fh->neighbor(i);
+          if(n->info() == -1) {
+            if(cdt.is_constrained(e)) border.push_back(e);
+            else queue.push_back(n);
+          }
+        }
+      }
+    }
+  };
+  mark(cdt.infinite_face(), 0);
+  while(!border.empty()) {
+    Edge e = border.front();
+    border.pop_front();
+    Face_handle n = e.first->neighbor(e.second);
+    if(n->info() == -1) mark(n, e.first->info() + 1);
+  }
+}
+
 /// Constrained Delaunay triangulation of the boundary vertices, domain = odd nesting level.
 template <typename MetricField>
 void build_mesh_from_polygon(const std::vector<Polygon_loop_2>& loops, const MetricField& metric,
@@ -258,36 +334,7 @@ void build_mesh_from_polygon(const std::vector<Polygon_loop_2>& loops, const Met
       const int a = id_of.at({p[0], p[1]}), b = id_of.at({q[0], q[1]});
       edge_seg[{std::min(a, b), std::max(a, b)}] = loop[i].second;
     }
-  // nesting levels (CGAL's polygon_triangulation example)
-  for(auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info() = -1;
-  std::list<CDT::Edge> border;
-  auto mark = [&](CDT::Face_handle start, int index) {
-    if(start->info() != -1) return;
-    std::list<CDT::Face_handle> queue;
-    queue.push_back(start);
-    while(!queue.empty()) {
-      CDT::Face_handle fh = queue.front();
-      queue.pop_front();
-      if(fh->info() == -1) {
-        fh->info() = index;
-        for(int i = 0; i < 3; i++) {
-          CDT::Edge e(fh, i);
-          CDT::Face_handle n = fh->neighbor(i);
-          if(n->info() == -1) {
-            if(cdt.is_constrained(e)) border.push_back(e);
-            else queue.push_back(n);
-          }
-        }
-      }
-    }
-  };
-  mark(cdt.infinite_face(), 0);
-  while(!border.empty()) {
-    CDT::Edge e = border.front();
-    border.pop_front();
-    CDT::Face_handle n = e.first->neighbor(e.second);
-    if(n->info() == -1) mark(n, e.first->info() + 1);
-  }
+  mark_nesting_levels(cdt);
   // import
   std::vector<Vec<2>> pts(cdt.number_of_vertices());
   for(auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
@@ -308,16 +355,12 @@ void build_mesh_from_polygon(const std::vector<Polygon_loop_2>& loops, const Met
   mesh.classify_vertices();
 }
 
-/// Build the working mesh from a triangulation. Boundary edges, and the listed `constrained`
-/// edges, become constrained; maximal collinear chains of them form the segments along which
-/// vertices slide. Triangles are reoriented counter-clockwise if all are clockwise; a mix of
-/// orientations, a degenerate triangle or a non-manifold edge throws Invalid_input_error.
-inline void build_mesh_from_triangles(const std::vector<Vec<2>>& pts, const std::vector<std::array<int, 3>>& tris,
-                                      const std::vector<std::array<int, 2>>& constrained, Triangle_mesh_2& mesh,
-                                      const std::vector<int>& corners = std::vector<int>())
+/// the vertices and the triangles of a triangulation into `mesh` (adjacency built), reoriented
+/// counter-clockwise if most are clockwise; a non-finite vertex, an index out of range, a
+/// degenerate triangle or a mix of orientations throws Invalid_input_error
+inline void add_oriented_triangles(const std::vector<Vec<2>>& pts, const std::vector<std::array<int, 3>>& tris,
+                                   Triangle_mesh_2& mesh)
 {
-  mesh = Triangle_mesh_2();
-  if(tris.empty()) throw Invalid_input_error("empty domain: the mesh has no triangle");
   for(std::size_t i = 0; i < pts.size(); ++i) {
     if(!pts[i].allFinite()) throw Invalid_input_error("vertex " + std::to_string(i + 1) + " has a non-finite coordinate");
     mesh.add_vertex(pts[i], Mat<2>::Identity(), FREE_VERTEX, -1);
@@ -344,6 +387,13 @@ inline void build_mesh_from_triangles(const std::vector<Vec<2>>& pts, const std:
     else mesh.add_triangle(t[0], t[1], t[2], 0);
   }
   mesh.build_adjacency();
+}
+
+/// every vertex used, in a single fan of triangles (manifold), and every `constrained` edge an
+/// edge of the triangulation
+inline void check_triangulation_input(const std::vector<Vec<2>>& pts, const std::vector<std::array<int, 3>>& tris,
+                                      const std::vector<std::array<int, 2>>& constrained, const Triangle_mesh_2& mesh)
+{
   for(std::size_t i = 0; i < pts.size(); ++i)
     if(mesh.vtri[i] < 0) throw Invalid_input_error("vertex " + std::to_string(i + 1) + " is not used by any triangle");
   {
@@ -357,31 +407,33 @@ inline void build_mesh_from_triangles(const std::vector<Vec<2>>& pts, const std:
                                   " triangles do not form a single fan");
     }
   }
-  {
-    std::map<std::pair<int, int>, int> mesh_edges;
-    for(const auto& t : tris)
-      for(int k = 0; k < 3; ++k) mesh_edges[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}] = 1;
-    for(std::size_t k = 0; k < constrained.size(); ++k) {
-      const auto& e = constrained[k];
-      if(e[0] < 0 || e[1] < 0 || e[0] >= int(pts.size()) || e[1] >= int(pts.size()))
-        throw Invalid_input_error("constrained edge " + std::to_string(k + 1) + " has a vertex index out of range");
-      if(!mesh_edges.count({std::min(e[0], e[1]), std::max(e[0], e[1])}))
-        throw Invalid_input_error("constrained edge " + std::to_string(k + 1) + " (" + std::to_string(e[0] + 1) + ", " +
-                                  std::to_string(e[1] + 1) + ") is not an edge of the triangulation");
-    }
+  std::map<std::pair<int, int>, int> mesh_edges;
+  for(const auto& t : tris)
+    for(int k = 0; k < 3; ++k) mesh_edges[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}] = 1;
+  for(std::size_t k = 0; k < constrained.size(); ++k) {
+    const auto& e = constrained[k];
+    if(e[0] < 0 || e[1] < 0 || e[0] >= int(pts.size()) || e[1] >= int(pts.size()))
+      throw Invalid_input_error("constrained edge " + std::to_string(k + 1) + " has a vertex index out of range");
+    if(!mesh_edges.count({std::min(e[0], e[1]), std::max(e[0], e[1])}))
+      throw Invalid_input_error("constrained edge " + std::to_string(k + 1) + " (" + std::to_string(e[0] + 1) + ", " +
+                                std::to_string(e[1] + 1) + ") is not an edge of the triangulation");
   }
+}
+
+/// The constrained edges (the border and `constrained`) grouped into maximal collinear chains,
+/// broken at `corners`: one segment per chain, from its two extreme points, in `mesh.segments`,
+/// and `mesh.eseg` of each constrained side
+inline void assign_constrained_segments(const std::vector<Vec<2>>& pts, const std::vector<std::array<int, 2>>& constrained,
+                                        const std::vector<int>& corners, Triangle_mesh_2& mesh)
+{
   // constrained edges: boundary + listed
   std::map<std::pair<int, int>, int> cons;
   for(const auto& e : constrained) cons[{std::min(e[0], e[1]), std::max(e[0], e[1])}] = -1;
-  std::vector<std::array<int, 2>> cedges; // (a,b) list
   for(int t = 0; t < int(mesh.v.size()); ++t)
     for(int i = 0; i < 3; ++i) {
       const int a = mesh.v[t][next3(i)], b = mesh.v[t][prev3(i)];
       const auto key = std::make_pair(std::min(a, b), std::max(a, b));
-      if(mesh.n[t][i] < 0 || cons.count(key)) {
-        if(mesh.n[t][i] < 0 || a < b) cedges.push_back({{key.first, key.second}});
-        cons[key] = -1;
-      }
+      if(mesh.n[t][i] < 0 || cons.count(key)) cons[key] = -1;
     }
   // group into collinear chains: union-find over edges sharing a vertex of degree 2 with collinear directions
   std::map<int, std::vector<int>> inc; // vertex -> constrained edge ids
@@ -435,6 +487,21 @@ inline void build_mesh_from_triangles(const std::vector<Vec<2>>& pts, const std:
       auto it = eid.find({std::min(a, b), std::max(a, b)});
       if(it != eid.end()) mesh.eseg[t][i] = it->second;
     }
+}
+
+/// Build the working mesh from a triangulation. Boundary edges, and the listed `constrained`
+/// edges, become constrained; maximal collinear chains of them form the segments along which
+/// vertices slide. Triangles are reoriented counter-clockwise if all are clockwise; a mix of
+/// orientations, a degenerate triangle or a non-manifold edge throws Invalid_input_error.
+inline void build_mesh_from_triangles(const std::vector<Vec<2>>& pts, const std::vector<std::array<int, 3>>& tris,
+                                      const std::vector<std::array<int, 2>>& constrained, Triangle_mesh_2& mesh,
+                                      const std::vector<int>& corners = std::vector<int>())
+{
+  mesh = Triangle_mesh_2();
+  if(tris.empty()) throw Invalid_input_error("empty domain: the mesh has no triangle");
+  add_oriented_triangles(pts, tris, mesh);
+  check_triangulation_input(pts, tris, constrained, mesh);
+  assign_constrained_segments(pts, constrained, corners, mesh);
   mesh.classify_vertices();
   for(int c : corners) if(c >= 0 && c < int(pts.size())) { mesh.kind[c] = CORNER_VERTEX; mesh.seg[c] = -1; }
 }

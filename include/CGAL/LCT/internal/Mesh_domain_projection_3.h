@@ -107,6 +107,111 @@ Vec<3> domain_crossing(const D& domain, const Vec<3>& a, const Vec<3>& b, double
   return 0.5 * (lo + hi);
 }
 
+/// the surface projector onto a polyhedral domain: the closest point of the input polyhedra on
+/// the patch of r: the domain's closest point when its face is on that patch, else the nearest
+/// crossing of the patch's input faces with the normal line (near a sharp edge the closest point
+/// may lie on the neighbouring patch)
+template <typename D, typename PatchIndex>
+void set_polyhedral_surface_projection(Volume_boundary_3& b, const D& domain, const std::map<int, PatchIndex>& patch_of,
+                                       std::shared_ptr<std::size_t> fallbacks)
+{
+  typedef typename D::Point_3 Point_3;
+  const auto patches = b.patches;
+  const D* d = &domain;
+  const double h0 = mean_edge_length(b);
+  b.surface_projector = [d, patches, patch_of, h0, fallbacks](int r, const Vec<3>& p) {
+    const Vec<3> y = patches[r]->project(p);
+    const auto& tree = d->aabb_tree();
+    const Point_3 Y(y[0], y[1], y[2]);
+    const auto cp = tree.closest_point_and_primitive(Y);
+    const auto it = patch_of.find(r);
+    if(it == patch_of.end() || d->make_surface_index(cp.second) == it->second) return to_vec3(cp.first);
+    const Vec<3> n = patches[r]->normal(p);
+    const double h = std::max(3. * (to_vec3(cp.first) - y).norm(), 0.5 * h0);
+    typedef typename D::Segment_3 Segment_3;
+    const Segment_3 s(Point_3(y[0] - h * n[0], y[1] - h * n[1], y[2] - h * n[2]), Point_3(y[0] + h * n[0], y[1] + h * n[1], y[2] + h * n[2]));
+    typedef typename std::decay_t<decltype(tree)>::template Intersection_and_primitive_id<Segment_3>::Type Hit;
+    std::vector<Hit> hits;
+    tree.all_intersections(s, std::back_inserter(hits));
+    bool found = false;
+    Vec<3> best = y;
+    for(const auto& hit : hits) {
+      const Point_3* x = boost::get<Point_3>(&hit.first);
+      if(!x || !(d->make_surface_index(hit.second) == it->second)) continue;
+      const Vec<3> X = to_vec3(*x);
+      if(!found || (X - y).squaredNorm() < (best - y).squaredNorm()) best = X;
+      found = true;
+    }
+    if(!found && fallbacks) ++*fallbacks;
+    return best;
+  };
+}
+
+/// the surface projector of a labeled or implicit domain: where the labeling changes on the
+/// normal line through the candidate (bisection with the domain's own labeling function)
+template <typename D>
+void set_oracle_surface_projection(Volume_boundary_3& b, const D& domain, std::shared_ptr<std::size_t> fallbacks)
+{
+  typedef typename D::Point_3 Point_3;
+  const auto patches = b.patches;
+  const double h0 = mean_edge_length(b), diag = b.diagonal();
+  const D* d = &domain;
+  b.surface_projector = [d, patches, diag, h0, fallbacks](int r, const Vec<3>& p) {
+    const Vec<3> y = patches[r]->project(p);
+    const Vec<3> nrm = patches[r]->normal(p);
+    const auto in = d->is_in_domain_object();
+    const auto lp = in(Point_3(p[0], p[1], p[2]));
+    const double tol = 1e-11 * diag;
+    double h = std::max(3. * (y - p).norm(), 0.5 * h0);
+    for(int attempt = 0; attempt < 3; ++attempt, h *= 2.) {
+      bool found = false;
+      Vec<3> best = p;
+      for(double s : {1., -1.}) {
+        const Vec<3> e = p + s * h * nrm;
+        if(in(Point_3(e[0], e[1], e[2])) == lp) continue;
+        const Vec<3> x = domain_crossing(*d, p, e, tol);
+        if(!found || (x - p).squaredNorm() < (best - p).squaredNorm()) best = x;
+        found = true;
+      }
+      if(found) return best;
+    }
+    if(fallbacks) ++*fallbacks;
+    return y;
+  };
+}
+
+/// the curve projector of a domain with features: along the domain's curve from the complex's
+/// curve vertex nearest to p, by the signed geodesic distance (clamped to the curve's ends)
+template <typename D, typename CurveIndex>
+void set_domain_curve_projection(Volume_boundary_3& b, const D& domain, const std::map<int, CurveIndex>& curve_of)
+{
+  typedef typename D::Point_3 Point_3;
+  typedef typename D::Curve_index Curve_index;
+  std::map<int, Curve_index> ci;
+  for(const auto& kv : curve_of) ci[kv.first] = Curve_index(kv.second);
+  if(ci.empty()) return;
+  const auto curves = b.curves;
+  const D* d = &domain;
+  b.curve_projector = [d, curves, ci](int r, const Vec<3>& p) {
+    const auto& C = curves[r];
+    const auto it = ci.find(r);
+    if(it == ci.end() || C.pts.size() < 2) return C.project(p);
+    // start: the vertex of the complex's curve nearest to p (on the domain's curve)
+    std::size_t q = 0;
+    for(std::size_t i = 1; i < C.pts.size(); ++i)
+      if((C.pts[i] - p).squaredNorm() < (C.pts[q] - p).squaredNorm()) q = i;
+    auto P = [](const Vec<3>& x) { return Point_3(x[0], x[1], x[2]); };
+    const Point_3 Q = P(C.pts[q]);
+    double t = CGAL::to_double(d->signed_geodesic_distance(Q, P(C.project(p)), it->second));
+    if(!d->is_loop(it->second)) {
+      const double ta = CGAL::to_double(d->signed_geodesic_distance(Q, P(C.pts.front()), it->second));
+      const double tb = CGAL::to_double(d->signed_geodesic_distance(Q, P(C.pts.back()), it->second));
+      t = std::max(std::min(ta, tb), std::min(std::max(ta, tb), t));
+    }
+    return to_vec3(d->construct_point_on_curve(Q, it->second, t));
+  };
+}
+
 /// Sets the projectors of `b` onto the surface (and, with features, the curves) of `domain`.
 /// `patch_of` and `curve_of` map the patches and curves of `b` to the domain's surface patch and
 /// curve indices (when known). `fallbacks` counts the projections that fell back to the
@@ -115,98 +220,20 @@ template <typename D, typename PatchIndex, typename CurveIndex>
 void set_domain_projection(Volume_boundary_3& b, const D& domain, const std::map<int, PatchIndex>& patch_of,
                            const std::map<int, CurveIndex>& curve_of, std::shared_ptr<std::size_t> fallbacks)
 {
-  typedef typename D::Point_3 Point_3;
-  const auto patches = b.patches;
   if constexpr(has_polyhedral_tree<D, PatchIndex>::value) {
-    // the closest point of the input polyhedra on the patch of r: the domain's closest point when
-    // its face is on that patch, else the nearest crossing of the patch's input faces with the
-    // normal line (near a sharp edge the closest point may lie on the neighbouring patch)
-    const D* d = &domain;
-    const double h0 = mean_edge_length(b);
-    b.surface_projector = [d, patches, patch_of, h0, fallbacks](int r, const Vec<3>& p) {
-      const Vec<3> y = patches[r]->project(p);
-      const auto& tree = d->aabb_tree();
-      const Point_3 Y(y[0], y[1], y[2]);
-      const auto cp = tree.closest_point_and_primitive(Y);
-      const auto it = patch_of.find(r);
-      if(it == patch_of.end() || d->make_surface_index(cp.second) == it->second) return to_vec3(cp.first);
-      const Vec<3> n = patches[r]->normal(p);
-      const double h = std::max(3. * (to_vec3(cp.first) - y).norm(), 0.5 * h0);
-      typedef typename D::Segment_3 Segment_3;
-      const Segment_3 s(Point_3(y[0] - h * n[0], y[1] - h * n[1], y[2] - h * n[2]), Point_3(y[0] + h * n[0], y[1] + h * n[1], y[2] + h * n[2]));
-      typedef typename std::decay_t<decltype(tree)>::template Intersection_and_primitive_id<Segment_3>::Type Hit;
-      std::vector<Hit> hits;
-      tree.all_intersections(s, std::back_inserter(hits));
-      bool found = false;
-      Vec<3> best = y;
-      for(const auto& hit : hits) {
-        const Point_3* x = boost::get<Point_3>(&hit.first);
-        if(!x || !(d->make_surface_index(hit.second) == it->second)) continue;
-        const Vec<3> X = to_vec3(*x);
-        if(!found || (X - y).squaredNorm() < (best - y).squaredNorm()) best = X;
-        found = true;
-      }
-      if(!found && fallbacks) ++*fallbacks;
-      return best;
-    };
+    set_polyhedral_surface_projection(b, domain, patch_of, fallbacks);
   } else if constexpr(has_project_on_surface<D>::value) {
+    typedef typename D::Point_3 Point_3;
+    const auto patches = b.patches;
     const D* d = &domain;
     b.surface_projector = [d, patches](int r, const Vec<3>& p) {
       const Vec<3> y = patches[r]->project(p);
       return to_vec3(d->project_on_surface(Point_3(y[0], y[1], y[2])));
     };
   } else if constexpr(has_intersection_oracle<D>::value) {
-    const double h0 = mean_edge_length(b), diag = b.diagonal();
-    const D* d = &domain;
-    b.surface_projector = [d, patches, diag, h0, fallbacks](int r, const Vec<3>& p) {
-      const Vec<3> y = patches[r]->project(p);
-      const Vec<3> nrm = patches[r]->normal(p);
-      const auto in = d->is_in_domain_object();
-      const auto lp = in(Point_3(p[0], p[1], p[2]));
-      const double tol = 1e-11 * diag;
-      double h = std::max(3. * (y - p).norm(), 0.5 * h0);
-      for(int attempt = 0; attempt < 3; ++attempt, h *= 2.) {
-        bool found = false;
-        Vec<3> best = p;
-        for(double s : {1., -1.}) {
-          const Vec<3> e = p + s * h * nrm;
-          if(in(Point_3(e[0], e[1], e[2])) == lp) continue;
-          const Vec<3> x = domain_crossing(*d, p, e, tol);
-          if(!found || (x - p).squaredNorm() < (best - p).squaredNorm()) best = x;
-          found = true;
-        }
-        if(found) return best;
-      }
-      if(fallbacks) ++*fallbacks;
-      return y;
-    };
+    set_oracle_surface_projection(b, domain, fallbacks);
   }
-  if constexpr(has_domain_curves<D, CurveIndex>::value) {
-    typedef typename D::Curve_index Curve_index;
-    std::map<int, Curve_index> ci;
-    for(const auto& kv : curve_of) ci[kv.first] = Curve_index(kv.second);
-    if(ci.empty()) return;
-    const auto curves = b.curves;
-    const D* d = &domain;
-    b.curve_projector = [d, curves, ci](int r, const Vec<3>& p) {
-      const auto& C = curves[r];
-      const auto it = ci.find(r);
-      if(it == ci.end() || C.pts.size() < 2) return C.project(p);
-      // start: the vertex of the complex's curve nearest to p (on the domain's curve)
-      std::size_t q = 0;
-      for(std::size_t i = 1; i < C.pts.size(); ++i)
-        if((C.pts[i] - p).squaredNorm() < (C.pts[q] - p).squaredNorm()) q = i;
-      auto P = [](const Vec<3>& x) { return Point_3(x[0], x[1], x[2]); };
-      const Point_3 Q = P(C.pts[q]);
-      double t = CGAL::to_double(d->signed_geodesic_distance(Q, P(C.project(p)), it->second));
-      if(!d->is_loop(it->second)) {
-        const double ta = CGAL::to_double(d->signed_geodesic_distance(Q, P(C.pts.front()), it->second));
-        const double tb = CGAL::to_double(d->signed_geodesic_distance(Q, P(C.pts.back()), it->second));
-        t = std::max(std::min(ta, tb), std::min(std::max(ta, tb), t));
-      }
-      return to_vec3(d->construct_point_on_curve(Q, it->second, t));
-    };
-  }
+  if constexpr(has_domain_curves<D, CurveIndex>::value) set_domain_curve_projection(b, domain, curve_of);
 }
 
 } // namespace internal

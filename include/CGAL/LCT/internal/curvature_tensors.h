@@ -55,21 +55,14 @@ inline M3c rotation_between(const V3c& a, const V3c& b)
   return M3c::Identity() + s * K + (1 - c) * K * K;
 }
 
-/// Rusinkiewicz per-face curvature estimation; `smoothing_iterations` one-ring averages of the
-/// tangent tensors follow. Throws Invalid_input_error on an index out of range or an empty mesh.
-inline std::vector<Curvature_at_vertex> estimate_curvature_tensors(const std::vector<V3c>& p,
-                                                                   const std::vector<std::array<int, 3>>& f,
-                                                                   int smoothing_iterations = 0)
+/// 1. vertex normals: face normals weighted by the face angle at the vertex (the z axis where
+/// none); `area` receives each vertex's share of the face areas (one third)
+inline void angle_weighted_normals(const std::vector<V3c>& p, const std::vector<std::array<int, 3>>& f,
+                                   std::vector<V3c>& n, std::vector<double>& area)
 {
-  if(p.empty() || f.empty()) throw Invalid_input_error("curvature estimation: empty mesh");
   const std::size_t nv = p.size();
-  for(std::size_t t = 0; t < f.size(); ++t)
-    for(int k = 0; k < 3; ++k)
-      if(f[t][k] < 0 || f[t][k] >= int(nv))
-        throw Invalid_input_error("face " + std::to_string(t + 1) + " has a vertex index out of range");
-  // 1. normals weighted by angle
-  std::vector<V3c> n(nv, V3c::Zero());
-  std::vector<double> area(nv, 0.);
+  n.assign(nv, V3c::Zero());
+  area.assign(nv, 0.);
   for(const auto& t : f) {
     const V3c fn = (p[t[1]] - p[t[0]]).cross(p[t[2]] - p[t[0]]);
     const double a2 = fn.norm();
@@ -81,17 +74,19 @@ inline std::vector<Curvature_at_vertex> estimate_curvature_tensors(const std::ve
       area[t[k]] += a2 / 6.;
     }
   }
-  std::vector<Curvature_at_vertex> out(nv);
-  std::vector<V3c> vu(nv), vv(nv);
   for(std::size_t i = 0; i < nv; ++i) {
     if(n[i].norm() > 0) n[i].normalize();
     else n[i] = V3c::UnitZ();
-    // any tangent frame
-    const V3c a = std::abs(n[i][0]) < 0.9 ? V3c::UnitX() : V3c::UnitY();
-    vu[i] = (a - a.dot(n[i]) * n[i]).normalized();
-    vv[i] = n[i].cross(vu[i]);
   }
-  // 2-3. per-face second fundamental form, accumulated at the vertices as 3x3 tangent tensors
+}
+
+/// 2-3. per face, the second fundamental form by least squares on its three edges (the normals'
+/// change along each), re-expressed in the tangent plane of each of its vertices and averaged
+/// there with the faces' area shares
+inline std::vector<M3c> face_curvature_tensors(const std::vector<V3c>& p, const std::vector<std::array<int, 3>>& f,
+                                               const std::vector<V3c>& n)
+{
+  const std::size_t nv = p.size();
   std::vector<M3c> T(nv, M3c::Zero());
   std::vector<double> w(nv, 0.);
   for(const auto& t : f) {
@@ -129,50 +124,79 @@ inline std::vector<Curvature_at_vertex> estimate_curvature_tensors(const std::ve
   }
   for(std::size_t i = 0; i < nv; ++i)
     if(w[i] > 0) T[i] /= w[i];
-  // smoothing: one-ring averages of the tangent tensors, each rotated onto the vertex's tangent plane
-  if(smoothing_iterations > 0) {
-    // the angle scale of the bilateral weights below (15 degrees; measured on fandisk, fertility
-    // and the rocker arm against plain averaging: see the manual)
-    const double smoothing_normal_scale = 15. * M_PI / 180.;
-    std::vector<std::vector<int>> nb(nv);
-    for(const auto& t : f)
-      for(int k = 0; k < 3; ++k) {
-        nb[t[k]].push_back(t[(k + 1) % 3]);
-        nb[t[k]].push_back(t[(k + 2) % 3]);
-      }
-    for(auto& l : nb) { std::sort(l.begin(), l.end()); l.erase(std::unique(l.begin(), l.end()), l.end()); }
-    for(int it = 0; it < smoothing_iterations; ++it) {
-      std::vector<M3c> S(nv);
-      for(std::size_t i = 0; i < nv; ++i) {
-        M3c acc = area[i] * T[i];
-        double wa = area[i];
-        for(int j : nb[i]) {
-          const M3c R = rotation_between(n[j], n[i]);
-          // bilateral weight: neighbours across a tight bend (normals far apart) count less,
-          // so that the smoothing removes estimation noise without flattening the curvature
-          // peak of a narrow blend
-          const double ang = std::acos(std::max(-1., std::min(1., n[j].dot(n[i]))));
-          const double s = ang / smoothing_normal_scale;
-          const double wj = area[j] * std::exp(-s * s);
-          acc += wj * (R * T[j] * R.transpose());
-          wa += wj;
-        }
-        S[i] = wa > 0 ? M3c(acc / wa) : T[i];
-      }
-      T.swap(S);
+  return T;
+}
+
+/// the smoothing: `iterations` one-ring averages of the tangent tensors, each rotated onto the
+/// vertex's tangent plane, with bilateral weights
+inline void smooth_curvature_tensors(const std::vector<std::array<int, 3>>& f, const std::vector<V3c>& n,
+                                     const std::vector<double>& area, std::vector<M3c>& T, int iterations)
+{
+  const std::size_t nv = n.size();
+  // the angle scale of the bilateral weights below (15 degrees; measured on fandisk, fertility
+  // and the rocker arm against plain averaging: see the manual)
+  const double smoothing_normal_scale = 15. * M_PI / 180.;
+  std::vector<std::vector<int>> nb(nv);
+  for(const auto& t : f)
+    for(int k = 0; k < 3; ++k) {
+      nb[t[k]].push_back(t[(k + 1) % 3]);
+      nb[t[k]].push_back(t[(k + 2) % 3]);
     }
+  for(auto& l : nb) { std::sort(l.begin(), l.end()); l.erase(std::unique(l.begin(), l.end()), l.end()); }
+  for(int it = 0; it < iterations; ++it) {
+    std::vector<M3c> S(nv);
+    for(std::size_t i = 0; i < nv; ++i) {
+      M3c acc = area[i] * T[i];
+      double wa = area[i];
+      for(int j : nb[i]) {
+        const M3c R = rotation_between(n[j], n[i]);
+        // bilateral weight: neighbours across a tight bend (normals far apart) count less,
+        // so that the smoothing removes estimation noise without flattening the curvature
+        // peak of a narrow blend
+        const double ang = std::acos(std::max(-1., std::min(1., n[j].dot(n[i]))));
+        const double s = ang / smoothing_normal_scale;
+        const double wj = area[j] * std::exp(-s * s);
+        acc += wj * (R * T[j] * R.transpose());
+        wa += wj;
+      }
+      S[i] = wa > 0 ? M3c(acc / wa) : T[i];
+    }
+    T.swap(S);
   }
-  // 4. principal curvatures in the tangent frame
+}
+
+/// Rusinkiewicz per-face curvature estimation; `smoothing_iterations` one-ring averages of the
+/// tangent tensors follow. Throws Invalid_input_error on an index out of range or an empty mesh.
+inline std::vector<Curvature_at_vertex> estimate_curvature_tensors(const std::vector<V3c>& p,
+                                                                   const std::vector<std::array<int, 3>>& f,
+                                                                   int smoothing_iterations = 0)
+{
+  if(p.empty() || f.empty()) throw Invalid_input_error("curvature estimation: empty mesh");
+  const std::size_t nv = p.size();
+  for(std::size_t t = 0; t < f.size(); ++t)
+    for(int k = 0; k < 3; ++k)
+      if(f[t][k] < 0 || f[t][k] >= int(nv))
+        throw Invalid_input_error("face " + std::to_string(t + 1) + " has a vertex index out of range");
+  std::vector<V3c> n;
+  std::vector<double> area;
+  angle_weighted_normals(p, f, n, area);
+  std::vector<M3c> T = face_curvature_tensors(p, f, n);
+  if(smoothing_iterations > 0) smooth_curvature_tensors(f, n, area, T, smoothing_iterations);
+  // 4. principal curvatures in any tangent frame
+  std::vector<Curvature_at_vertex> out(nv);
   for(std::size_t i = 0; i < nv; ++i) {
+    const V3c a = std::abs(n[i][0]) < 0.9 ? V3c::UnitX() : V3c::UnitY();
+    const V3c vu = (a - a.dot(n[i]) * n[i]).normalized();
+    const V3c vv = n[i].cross(vu);
     Eigen::Matrix2d II;
-    II << vu[i].dot(T[i] * vu[i]), vu[i].dot(T[i] * vv[i]), vv[i].dot(T[i] * vu[i]), vv[i].dot(T[i] * vv[i]);
+    II << vu.dot(T[i] * vu), vu.dot(T[i] * vv), vv.dot(T[i] * vu), vv.dot(T[i] * vv);
     II = 0.5 * (II + II.transpose());
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(II);
     int i1 = std::abs(es.eigenvalues()[1]) >= std::abs(es.eigenvalues()[0]) ? 1 : 0;
     Curvature_at_vertex& c = out[i];
     c.k1 = es.eigenvalues()[i1];
     c.k2 = es.eigenvalues()[1 - i1];
-    c.d1 = (es.eigenvectors()(0, i1) * vu[i] + es.eigenvectors()(1, i1) * vv[i]).normalized();
+    c.d1 = (es.eigenvectors()(0, i1) * vu + es.eigenvectors()(1, i1) * vv).normalized();
     c.d2 = n[i].cross(c.d1);
     c.normal = n[i];
     c.tensor = 0.5 * (T[i] + T[i].transpose());
