@@ -480,6 +480,22 @@ TEST(SurfaceRemeshing_, CoarseMetricWithToleranceSettlesWithinTheTolerance)
 
 // the reference-to-mesh side of the error control: a narrow dent of the reference that no mesh
 // centre or edge midpoint sees (a triangle bridges it) is found and inserted
+/// the unit square on (n + 1) x (n + 1) vertices lifted to z = height(x, y), two triangles per cell
+template <typename Height>
+void height_grid(int n, const Height& height, std::vector<P3>& p, Faces& f)
+{
+  p.clear();
+  f.clear();
+  for(int j = 0; j <= n; ++j)
+    for(int i = 0; i <= n; ++i) p.emplace_back(double(i) / n, double(j) / n, height(double(i) / n, double(j) / n));
+  for(int j = 0; j < n; ++j)
+    for(int i = 0; i < n; ++i) {
+      const int a = j * (n + 1) + i;
+      f.push_back({{a, a + 1, a + n + 2}});
+      f.push_back({{a, a + n + 2, a + n + 1}});
+    }
+}
+
 TEST(SurfaceRemeshing_, ErrorControlFindsADentBridgedByATriangle)
 {
   using namespace CGAL::LCT::internal;
@@ -494,22 +510,10 @@ TEST(SurfaceRemeshing_, ErrorControlFindsADentBridgedByATriangle)
     const double r2 = (x - dent[0]) * (x - dent[0]) + (y - dent[1]) * (y - dent[1]);
     return -0.05 * std::exp(-r2 / (2. * 0.015 * 0.015));
   };
-  auto grid = [&](int n, std::vector<P3>& p, Faces& f) {
-    p.clear();
-    f.clear();
-    for(int j = 0; j <= n; ++j)
-      for(int i = 0; i <= n; ++i) p.emplace_back(double(i) / n, double(j) / n, height(double(i) / n, double(j) / n));
-    for(int j = 0; j < n; ++j)
-      for(int i = 0; i < n; ++i) {
-        const int a = j * (n + 1) + i;
-        f.push_back({{a, a + 1, a + n + 2}});
-        f.push_back({{a, a + n + 2, a + n + 1}});
-      }
-  };
   std::vector<P3> rp, p;
   Faces rf, f;
-  grid(200, rp, rf);
-  grid(3, p, f); // vertices at thirds: no centre or midpoint within 0.05 of the dent
+  height_grid(200, height, rp, rf);
+  height_grid(3, [](double, double) { return 0.; }, p, f); // vertices at thirds: no centre or midpoint within 0.05 of the dent
   const Reference_surface R(rp, rf);
   const Uniform_3 metric{9. * Eigen::Matrix3d::Identity()};
   const double eps = 1e-3 * R.bbox_diagonal();
@@ -542,24 +546,14 @@ TEST(SurfaceQuality_, TriangleDistancesShowWhereTheMeshBridgesADent)
   // the reference: the unit square with a dent of depth 0.05 and width 0.015 at (0.40, 0.45), on
   // 101 x 101 vertices; the mesh: the flat grid of 3 x 3 cells, one of whose triangles bridges the dent
   const P3 dent(0.40, 0.45, 0.);
-  auto grid = [&](int n, bool dented, std::vector<P3>& p, Faces& f) {
-    for(int j = 0; j <= n; ++j)
-      for(int i = 0; i <= n; ++i) {
-        const double x = double(i) / n, y = double(j) / n;
-        const double r2 = (x - dent[0]) * (x - dent[0]) + (y - dent[1]) * (y - dent[1]);
-        p.emplace_back(x, y, dented ? -0.05 * std::exp(-r2 / (2. * 0.015 * 0.015)) : 0.);
-      }
-    for(int j = 0; j < n; ++j)
-      for(int i = 0; i < n; ++i) {
-        const int a = j * (n + 1) + i;
-        f.push_back({{a, a + 1, a + n + 2}});
-        f.push_back({{a, a + n + 2, a + n + 1}});
-      }
+  auto height = [&](double x, double y) {
+    const double r2 = (x - dent[0]) * (x - dent[0]) + (y - dent[1]) * (y - dent[1]);
+    return -0.05 * std::exp(-r2 / (2. * 0.015 * 0.015));
   };
   std::vector<P3> rp, p;
   Faces rf, f;
-  grid(100, true, rp, rf);
-  grid(3, false, p, f);
+  height_grid(100, height, rp, rf);
+  height_grid(3, [](double, double) { return 0.; }, p, f);
   const Reference_surface R(rp, rf);
   const std::vector<double> d = CGAL::LCT::triangle_distances_to_reference(p, f, R);
   ASSERT_EQ(d.size(), f.size());

@@ -82,10 +82,11 @@ inline void prune_dangling_feature_chains(std::set<Edge_key>& features, const st
 }
 
 /// Hysteresis on the feature chains (as Canny's edge tracing): from each free end of a chain, the
-/// chain goes on through the edge `weak` lists at that vertex (edges bent less than the feature
-/// angle, but by at least `weak_cos`) that turns least from the chain's last edge, if it turns by
-/// at most `max_turn_cos` and does not meet another chain's edge at its far end at a wedge
-/// narrower than `min_wedge_cos`; repeated until no end goes on. A crease whose dihedral angle
+/// chain goes on through the edge, among those `weak` lists at that vertex (detect_feature_edges
+/// lists the edges bent by less than the feature angle but by at least a share of it), that turns
+/// least from the chain's last edge, if the turn's cosine is above `max_turn_cos` and the edge does
+/// not meet another chain's edge at its far end at a wedge whose cosine is above `min_wedge_cos`;
+/// repeated until no end goes on. A crease whose dihedral angle
 /// varies along it around the feature angle (a scanned or coarsely tessellated rim: the hand's
 /// wrist, 41-57 degrees where the feature angle is 60) is then one chain instead of a few pieces
 /// that prune_dangling_feature_chains drops; weak edges never start a chain.
