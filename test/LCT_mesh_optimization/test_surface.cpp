@@ -496,6 +496,15 @@ void height_grid(int n, const Height& height, std::vector<P3>& p, Faces& f)
     }
 }
 
+/// a dent of depth 0.05 and width 0.015 at (0.40, 0.45) in the unit square
+inline P3 dent_centre() { return P3(0.40, 0.45, 0.); }
+inline double dent_height(double x, double y)
+{
+  const P3 c = dent_centre();
+  const double r2 = (x - c[0]) * (x - c[0]) + (y - c[1]) * (y - c[1]);
+  return -0.05 * std::exp(-r2 / (2. * 0.015 * 0.015));
+}
+
 TEST(SurfaceRemeshing_, ErrorControlFindsADentBridgedByATriangle)
 {
   using namespace CGAL::LCT::internal;
@@ -505,14 +514,10 @@ TEST(SurfaceRemeshing_, ErrorControlFindsADentBridgedByATriangle)
   // insertion there passes the fold test depends on where the relaxation has put the vertices
   // around it, and the final distance went from 1.2 to 2.8 tolerances with the order of the
   // operations.)
-  const P3 dent(0.40, 0.45, 0.);
-  auto height = [&](double x, double y) {
-    const double r2 = (x - dent[0]) * (x - dent[0]) + (y - dent[1]) * (y - dent[1]);
-    return -0.05 * std::exp(-r2 / (2. * 0.015 * 0.015));
-  };
+  const P3 dent = dent_centre();
   std::vector<P3> rp, p;
   Faces rf, f;
-  height_grid(200, height, rp, rf);
+  height_grid(200, dent_height, rp, rf);
   height_grid(3, [](double, double) { return 0.; }, p, f); // vertices at thirds: no centre or midpoint within 0.05 of the dent
   const Reference_surface R(rp, rf);
   const Uniform_3 metric{9. * Eigen::Matrix3d::Identity()};
@@ -545,14 +550,10 @@ TEST(SurfaceQuality_, TriangleDistancesShowWhereTheMeshBridgesADent)
   using namespace CGAL::LCT::internal;
   // the reference: the unit square with a dent of depth 0.05 and width 0.015 at (0.40, 0.45), on
   // 101 x 101 vertices; the mesh: the flat grid of 3 x 3 cells, one of whose triangles bridges the dent
-  const P3 dent(0.40, 0.45, 0.);
-  auto height = [&](double x, double y) {
-    const double r2 = (x - dent[0]) * (x - dent[0]) + (y - dent[1]) * (y - dent[1]);
-    return -0.05 * std::exp(-r2 / (2. * 0.015 * 0.015));
-  };
+  const P3 dent = dent_centre();
   std::vector<P3> rp, p;
   Faces rf, f;
-  height_grid(100, height, rp, rf);
+  height_grid(100, dent_height, rp, rf);
   height_grid(3, [](double, double) { return 0.; }, p, f);
   const Reference_surface R(rp, rf);
   const std::vector<double> d = CGAL::LCT::triangle_distances_to_reference(p, f, R);
