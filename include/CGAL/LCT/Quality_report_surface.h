@@ -51,19 +51,27 @@ struct Quality_report_surface : Quality_report_2
 
 namespace internal {
 
+/// calls `sample(x)` at the points of the barycentric grid of `n` per edge of triangle t
+template <typename Sample>
+void for_each_triangle_sample(const std::vector<Vec<3>>& p, const std::array<int, 3>& t, int n, const Sample& sample)
+{
+  for(int i = 0; i <= n; ++i)
+    for(int j = 0; j <= n - i; ++j) {
+      const double u = double(i) / n, v = double(j) / n;
+      sample(Vec<3>((1. - u - v) * p[t[0]] + u * p[t[1]] + v * p[t[2]]));
+    }
+}
+
 /// max over samples of the triangles (a, b, c) of the distance to `to`; grid of `n` per edge
 inline double one_sided_distance(const std::vector<Vec<3>>& p, const std::vector<std::array<int, 3>>& f,
                                  const Reference_surface& to, int n = 4, Vec<3>* where = nullptr)
 {
   double d2 = 0.;
   for(const auto& t : f)
-    for(int i = 0; i <= n; ++i)
-      for(int j = 0; j <= n - i; ++j) {
-        const double u = double(i) / n, v = double(j) / n;
-        const Vec<3> x = (1. - u - v) * p[t[0]] + u * p[t[1]] + v * p[t[2]];
-        const double e = to.squared_distance(x);
-        if(e > d2) { d2 = e; if(where) *where = x; }
-      }
+    for_each_triangle_sample(p, t, n, [&](const Vec<3>& x) {
+      const double e = to.squared_distance(x);
+      if(e > d2) { d2 = e; if(where) *where = x; }
+    });
   return std::sqrt(d2);
 }
 
@@ -89,36 +97,20 @@ inline std::vector<double> triangle_distances_to_reference(const std::vector<Eig
       if(v < 0 || v >= int(points.size()))
         throw Invalid_input_error("triangle_distances_to_reference: face " + std::to_string(t) + " has a vertex index out of range");
   std::vector<double> d2(faces.size(), 0.);
-  for(std::size_t t = 0; t < faces.size(); ++t) {
-    const auto& f = faces[t];
-    for(int i = 0; i <= n; ++i)
-      for(int j = 0; j <= n - i; ++j) {
-        const double u = double(i) / n, v = double(j) / n;
-        const Eigen::Vector3d x = (1. - u - v) * points[f[0]] + u * points[f[1]] + v * points[f[2]];
-        d2[t] = std::max(d2[t], reference.squared_distance(x));
-      }
-  }
-  // the other direction: the mesh's own AABB tree; a degenerate triangle is not in it (Reference_surface
-  // skips them), so the indices of its faces are mapped back through the kept ones
+  for(std::size_t t = 0; t < faces.size(); ++t)
+    internal::for_each_triangle_sample(points, faces[t], n, [&](const Eigen::Vector3d& x) {
+      d2[t] = std::max(d2[t], reference.squared_distance(x));
+    });
+  // the other direction: the reference's samples located on the mesh (its own AABB tree, which
+  // leaves the degenerate triangles out: input_face maps back)
   const internal::Reference_surface mesh(points, faces);
-  std::vector<int> kept;
-  for(std::size_t t = 0; t < faces.size(); ++t) {
-    const Eigen::Vector3d a = points[faces[t][0]], b = points[faces[t][1]], c = points[faces[t][2]];
-    typedef internal::Reference_surface::K K;
-    const K::Triangle_3 tr(K::Point_3(a[0], a[1], a[2]), K::Point_3(b[0], b[1], b[2]), K::Point_3(c[0], c[1], c[2]));
-    if(!tr.is_degenerate()) kept.push_back(int(t));
-  }
-  const auto& rp = reference.points();
   for(const auto& f : reference.faces())
-    for(int i = 0; i <= n; ++i)
-      for(int j = 0; j <= n - i; ++j) {
-        const double u = double(i) / n, v = double(j) / n;
-        const Eigen::Vector3d x = (1. - u - v) * rp[f[0]] + u * rp[f[1]] + v * rp[f[2]];
-        const auto L = mesh.locate(x);
-        if(L.face < 0 || L.face >= int(kept.size())) continue;
-        double& e = d2[std::size_t(kept[std::size_t(L.face)])];
-        e = std::max(e, (L.point - x).squaredNorm());
-      }
+    internal::for_each_triangle_sample(reference.points(), f, n, [&](const Eigen::Vector3d& x) {
+      const auto L = mesh.locate(x);
+      if(L.face < 0) return;
+      double& e = d2[std::size_t(mesh.input_face(L.face))];
+      e = std::max(e, (L.point - x).squaredNorm());
+    });
   const double diag = reference.bbox_diagonal();
   std::vector<double> out(faces.size());
   for(std::size_t t = 0; t < faces.size(); ++t) out[t] = std::sqrt(d2[t]) / diag;

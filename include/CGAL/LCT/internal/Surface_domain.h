@@ -47,6 +47,14 @@ inline void validate_surface(const std::vector<Vec<3>>& p, const std::vector<std
   }
 }
 
+/// the other ends of each vertex's feature edges
+inline std::map<int, std::vector<int>> feature_adjacency(const std::set<Edge_key>& features)
+{
+  std::map<int, std::vector<int>> adj;
+  for(const auto& e : features) { adj[e.first].push_back(e.second); adj[e.second].push_back(e.first); }
+  return adj;
+}
+
 /// removes, repeatedly, the chains of sharp edges that hang free (an end point with no other
 /// feature edge) and have fewer than `min_edges` edges: on scanned or noisy surfaces these are
 /// estimation noise, and their fixed end points would pin badly shaped triangles. Border edges
@@ -56,8 +64,7 @@ inline void prune_dangling_feature_chains(std::set<Edge_key>& features, const st
   if(min_edges <= 1) return;
   for(bool changed = true; changed;) {
     changed = false;
-    std::map<int, std::vector<int>> adj;
-    for(const auto& e : features) { adj[e.first].push_back(e.second); adj[e.second].push_back(e.first); }
+    std::map<int, std::vector<int>> adj = feature_adjacency(features);
     for(const auto& kv : adj) {
       if(kv.second.size() != 1) continue;
       // walk from the free end to the next vertex with another degree than 2
@@ -95,8 +102,7 @@ inline void extend_feature_chains(const std::vector<Vec<3>>& p, const std::map<i
 {
   for(bool added = true; added;) {
     added = false;
-    std::map<int, std::vector<int>> adj;
-    for(const auto& e : features) { adj[e.first].push_back(e.second); adj[e.second].push_back(e.first); }
+    const std::map<int, std::vector<int>> adj = feature_adjacency(features);
     for(const auto& kv : adj) {
       if(kv.second.size() != 1) continue;
       const int v = kv.first;

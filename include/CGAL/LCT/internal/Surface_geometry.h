@@ -70,6 +70,7 @@ public:
       if(tr.is_degenerate()) continue;
       m_tris.push_back(tr);
       m_faces.push_back(f[t]);
+      m_input_face.push_back(int(t));
       const V3 n = (p[f[t][1]] - p[f[t][0]]).cross(p[f[t][2]] - p[f[t][0]]);
       m_normals.push_back(n.normalized());
     }
@@ -127,6 +128,8 @@ public:
   double bbox_diagonal() const { return m_diagonal; }
   const std::vector<V3>& points() const { return m_points; }
   const std::vector<std::array<int, 3>>& faces() const { return m_faces; }
+  /// the index in the constructor's `f` of face k of faces() (the degenerate input faces are left out)
+  int input_face(int k) const { return m_input_face[std::size_t(k)]; }
 
 private:
   static K::Point_3 pt(const V3& x) { return K::Point_3(x[0], x[1], x[2]); }
@@ -134,6 +137,7 @@ private:
   std::vector<M3> m_tensors;
   std::vector<K::Triangle_3> m_tris;
   std::vector<std::array<int, 3>> m_faces;
+  std::vector<int> m_input_face;
   std::vector<V3> m_normals;
   std::unique_ptr<Tree> m_tree;
   double m_diagonal = 1.;
