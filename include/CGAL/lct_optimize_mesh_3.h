@@ -231,8 +231,13 @@ Tetrahedral_mesh_3 tetrahedral_mesh_of(const Triangulation_3<GT, TDS, SLDS>& tr)
   of the boundary facets (new facets inherit the index of the facet they come from), curve
   indices of the feature edges, corner indices, and the dimension and index of every vertex. As
   after CGAL's `tetrahedral_isotropic_remeshing()`, the triangulation is no longer regular (nor
-  Delaunay) afterwards, and it holds the cells of the complex only (the cells outside the domain
-  are dropped; the infinite cells close the domain's boundary).
+  Delaunay) afterwards. When the domain's boundary is one sphere (a topological ball), the
+  triangulation holds the cells of the complex only: the cells outside the domain are dropped and
+  the infinite cells close the domain's boundary. Otherwise (a torus, a ball with a cavity,
+  several components) the cells outside the domain are rebuilt: the region between the domain's
+  boundary and a box 10% larger than its bounding box is tetrahedralised by TetGen with the
+  boundary facets kept as they are; these cells and their new vertices (the box's corners and
+  TetGen's Steiner points, dimension -1) are not in the complex.
 
   What holds afterwards (tested): `c3t3.triangulation().tds().is_valid()`, the base class's
   `Triangulation_3::is_valid()` (every finite cell positively oriented), `c3t3.is_valid()`, and
@@ -245,12 +250,10 @@ Tetrahedral_mesh_3 tetrahedral_mesh_of(const Triangulation_3<GT, TDS, SLDS>& tr)
   optimisers (`odt_optimize_mesh_3()`, `lloyd_optimize_mesh_3()`, `perturb_mesh_3()`,
   `exude_mesh_3()`): run them before `lct_optimize_mesh_3()`, never after.
 
-  Known limitation: the validity checks of the data structure and of the complex include an
-  Euler-characteristic test that assumes the finite cells and the infinite cells closing their
-  boundary make a 3-sphere. That holds when the domain is a topological ball, not when it has
-  handles or several boundary components (a torus, a ball with a cavity): there
-  `tds().is_valid()` and `c3t3.is_valid()` fail on that test (the cells outside the domain are
-  dropped; keeping them is future work).
+  The validity checks hold for every domain topology (tested on an implicit torus and on a cube
+  with a cavity). The Medit file holds the complex's cells only, and `read_MEDIT()` closes them
+  with infinite cells: reading it back gives a valid triangulation when the domain is a ball, as
+  for `make_mesh_3()`'s own output.
 
   Complexes of several subdomains are supported: the facets in the complex between two cells in
   the complex (the internal interfaces) are constrained like the outer boundary (their vertices
@@ -298,12 +301,14 @@ lct_optimize_mesh_3(C3T3& c3t3, const MeshDomain& domain, const MetricField& met
   surface, optimise the complex with `lct_optimize_mesh_3(c3t3, domain, metric)` instead. Same named parameters as
   `LCT::optimize_tetrahedral_mesh()`.
 
-  Afterwards the triangulation holds the optimised domain cells only (outside cells are dropped;
-  the infinite cells close the boundary), it is no longer Delaunay nor regular (do not insert
+  Afterwards the triangulation holds the optimised domain cells (outside cells are dropped and
+  the infinite cells close the boundary when it is one sphere; otherwise the cells outside are
+  rebuilt, as for the overload on a complex, with subdomain index 0), it is no longer Delaunay
+  nor regular (do not insert
   points with Delaunay predicates), and when the bases have them, cells keep their subdomain
   index and vertices get their dimension (3 interior, 2 surface, 1 feature curve, 0 corner).
-  `tr.tds().is_valid()` and `Triangulation_3::is_valid()` (positive orientation) hold (tested)
-  when the domain is a topological ball (see the known limitation of the overload on a complex);
+  `tr.tds().is_valid()` and `Triangulation_3::is_valid()` (positive orientation) hold (tested,
+  also on a cube with a cavity);
   a `Delaunay_triangulation_3`'s own `is_valid()`, `insert()`, `remove()` and `move()` rely on the
   Delaunay property and must not be called afterwards.
 
@@ -341,11 +346,12 @@ Mesh_optimization_return_code lct_optimize_mesh_3(Triangulation_3<GT, TDS, SLDS>
     for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c) {
       std::array<Vertex_handle, 4> k = {{c->vertex(0), c->vertex(1), c->vertex(2), c->vertex(3)}};
       std::sort(k.begin(), k.end());
-      subdomains.set(*c, sub.at(k));
+      const auto it = sub.find(k); // not found: a cell outside the domain (Domain_complement_3.h)
+      subdomains.set(*c, it != sub.end() ? it->second : 0);
     }
   }
   if constexpr(LCT::internal::has_set_dimension<typename Tr::Vertex>::value)
-    for(std::size_t i = 0; i < vh.size(); ++i) vh[i]->set_dimension(mesh.dimensions[i]);
+    for(std::size_t i = 0; i < mesh.points.size(); ++i) vh[i]->set_dimension(mesh.dimensions[i]);
   return rc;
 }
 

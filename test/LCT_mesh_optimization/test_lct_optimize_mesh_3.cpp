@@ -351,6 +351,62 @@ void complex_facets(const C3T3& c3t3, std::vector<Eigen::Vector3d>& pts, std::ve
 // make_mesh_3 on a ball cut by the plane x = 0.1 into two subdomains: lct_optimize_mesh_3 keeps
 // the interface disk (its vertices on the input interface, no cell crossing it), the boundary
 // sphere, the subdomain of every cell, and a valid complex, and improves the metric dihedrals.
+// Issue 12, item 6: a domain whose boundary is not one sphere (here a cube with a cavity: two
+// boundary components) cannot be closed by the infinite vertex alone; the cells outside it are
+// rebuilt (the cavity and a box around the domain), and the triangulation is valid afterwards
+TEST(LctOptimizeMesh3_, DomainWithACavityGivesAValidTriangulation)
+{
+  Domain domain(unit_cube());
+  domain.detect_features();
+  C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, box_criteria(0.2), CGAL::parameters::no_perturb(), CGAL::parameters::no_exude());
+  auto tr = CGAL::convert_to_triangulation_3(std::move(c3t3));
+  auto centre = [&](decltype(tr.finite_cells_begin()) c) {
+    Eigen::Vector3d x = Eigen::Vector3d::Zero();
+    for(int k = 0; k < 4; ++k) { const auto& p = tr.point(c, k); x += Eigen::Vector3d(p.x(), p.y(), p.z()) / 4.; }
+    return x;
+  };
+  double shell = 0.;
+  std::size_t cavity = 0;
+  auto volume = [&](decltype(tr.finite_cells_begin()) c) {
+    Eigen::Vector3d P[4];
+    for(int k = 0; k < 4; ++k) { const auto& p = tr.point(c, k); P[k] = Eigen::Vector3d(p.x(), p.y(), p.z()); }
+    return CGAL::LCT::internal::signed_volume<3>({{P[0], P[1], P[2], P[3]}});
+  };
+  for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c) {
+    if(c->subdomain_index() == 0) continue;
+    if((centre(c) - Eigen::Vector3d::Constant(0.5)).norm() < 0.25) { c->set_subdomain_index(0); ++cavity; }
+    else shell += volume(c);
+  }
+  ASSERT_GT(cavity, 10u);
+  const CGAL::LCT::Uniform_metric_field<3> metric(Eigen::Vector3d(100., 25., 25.).asDiagonal().toDenseMatrix());
+  for(int call = 0; call < 2; ++call) { // a second call takes the first one's result
+    CGAL::lct_optimize_mesh_3(tr, metric);
+    EXPECT_TRUE(tr.tds().is_valid());
+    typedef CGAL::Triangulation_3<Tr::Geom_traits, Tr::Triangulation_data_structure> Plain;
+    EXPECT_TRUE(static_cast<const Plain&>(tr).is_valid()); // every finite cell positively oriented
+    double inside = 0., all = 0., lo = 1., hi = 0.;
+    std::size_t outside_cells = 0;
+    for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c) {
+      const double v = volume(c);
+      EXPECT_GT(v, 0.);
+      all += v;
+      if(c->subdomain_index() != 0) inside += v;
+      else ++outside_cells;
+    }
+    for(auto v = tr.finite_vertices_begin(); v != tr.finite_vertices_end(); ++v) {
+      lo = std::min(lo, tr.point(v).x());
+      hi = std::max(hi, tr.point(v).x());
+    }
+    std::printf("cube with a cavity, call %d: %zu v, %zu cells outside the domain, domain volume %.6f (before %.6f)\n",
+                call + 1, tr.number_of_vertices(), outside_cells, inside, shell);
+    EXPECT_GT(outside_cells, cavity); // the cavity and the box around the cube
+    EXPECT_NEAR(inside, shell, 0.02 * shell); // the boundary moves within the tolerance
+    // the finite cells fill the box around the domain: its volume, from its extent
+    EXPECT_NEAR(all, std::pow(hi - lo, 3.), 1e-9);
+    EXPECT_LT(lo, -0.1);
+  }
+}
+
 TEST(LctOptimizeMesh3_, ComplexWithTwoSubdomainsKeepsItsInterface)
 {
   auto label = [](const K::Point_3& p) { return p.x() * p.x() + p.y() * p.y() + p.z() * p.z() < 1. ? (p.x() < 0.1 ? 1 : 2) : 0; };
@@ -473,13 +529,11 @@ void boundary_distance_and_volume(const C3t3_& c, const std::function<double(con
 // make_mesh_3 of the implicit domain {f < 0} (bounding sphere radius R, relative_error_bound
 // 1e-6), then lct_optimize_mesh_3 with the constant metric diag(md), refinement on and the
 // boundary tolerance of make_mesh_3 (geometric_tolerance = facet_distance / diagonal).
-// `sphere_boundary`: the boundary is a sphere (genus 0), so that the triangulation closed by the
-// infinite vertex satisfies the Euler relation that Triangulation_data_structure_3::is_valid
-// checks (for a torus it cannot: the complex holds the domain's cells only)
+// Afterwards the triangulation is valid whatever the domain's topology (a torus: the cells outside
+// the domain are rebuilt, internal/Domain_complement_3.h)
 Domain_case_result implicit_case(const std::function<double(const K::Point_3&)>& f,
                                  const std::function<double(const Eigen::Vector3d&)>& dist, double volume, double R,
-                                 double diag, double size, double facet_distance, const Eigen::Vector3d& md,
-                                 bool sphere_boundary = true)
+                                 double diag, double size, double facet_distance, const Eigen::Vector3d& md)
 {
   const Implicit_domain domain = Implicit_domain::create_implicit_mesh_domain(
     f, K::Sphere_3(CGAL::ORIGIN, R * R), CGAL::parameters::relative_error_bound = 1e-6);
@@ -499,10 +553,9 @@ Domain_case_result implicit_case(const std::function<double(const K::Point_3&)>&
     c, domain, metric,
     CGAL::LCT::parameters::geometric_tolerance(facet_distance / diag), &st);
   EXPECT_NE(rc, CGAL::MESH_OPTIMIZATION_UNKNOWN_ERROR);
-  if(sphere_boundary) {
-    EXPECT_TRUE(c.triangulation().tds().is_valid());
-    EXPECT_TRUE(c.is_valid());
-  }
+  EXPECT_TRUE(c.triangulation().tds().is_valid());
+  EXPECT_TRUE(static_cast<const Implicit_tr::Tr_Base&>(c.triangulation()).is_valid()); // positive orientation
+  EXPECT_TRUE(c.is_valid());
   boundary_distance_and_volume(c, dist, volume, diag, r.dist1, r.verr1);
   const auto m = CGAL::LCT::tetrahedral_mesh_of(c);
   r.q1 = CGAL::LCT::compute_quality_report_3(m.points, m.tetrahedra, metric);
@@ -548,7 +601,7 @@ TEST(LctOptimizeMesh3_, ImplicitTorusBoundaryOnTheTrueSurface)
   auto dist = [=](const Eigen::Vector3d& p) { return std::abs(std::hypot(std::hypot(p[0], p[1]) - R, p[2]) - rr); };
   const Domain_case_result r = implicit_case(f, dist, 2. * M_PI * M_PI * R * rr * rr, 2.,
                                              std::sqrt(8. * (R + rr) * (R + rr) + 4. * rr * rr), 0.15, 0.006,
-                                             Eigen::Vector3d(100., 400., 100.), false);
+                                             Eigen::Vector3d(100., 400., 100.));
   // measured (g++ -O2): make_mesh_3 1786 vertices, off-surface 4.2e-7 diag, volume error 1.01%;
   // before issue 12 lct_optimize_mesh_3 gave off-surface 2.65e-3 diag, volume error 1.97%,
   // metric dihedral min/avg 20.17/51.06; now 2.7e-7 diag, 0.81%, 20.11/50.95 (bound as above)

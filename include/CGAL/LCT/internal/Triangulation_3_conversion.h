@@ -15,6 +15,7 @@
 
 #include <CGAL/LCT/Exceptions.h>
 #include <CGAL/LCT/Tetrahedral_mesh_3.h>
+#include <CGAL/LCT/internal/Domain_complement_3.h>
 #include <CGAL/LCT/internal/Tet_domain_3.h>
 #include <CGAL/LCT/internal/Tet_mesh_3.h>
 #include <CGAL/LCT/internal/Volume_boundary_3.h>
@@ -96,12 +97,18 @@ void domain_cells_to_arrays(const Tr& tr, Subdomains& subdomains, Tetrahedral_me
 }
 
 /// Replaces the cells of `tr` by the tetrahedra `tets` (positively oriented) on the vertices
-/// `pts`; the infinite cells close the boundary, as CGAL::build_triangulation() does, for any
-/// triangulation (no Mesh_3 cell base needed). `vh[i]` is the handle of `pts[i]`.
+/// `pts`, and the cells outside them when their boundary is not one sphere (their new vertices
+/// after pts: vh.size() > pts.size()); the infinite cells close the boundary, as
+/// CGAL::build_triangulation() does, for any triangulation (no Mesh_3 cell base needed). `vh[i]`
+/// is the handle of `pts[i]`; the first tets.size() finite cells created are those of `tets`.
 template <typename Tr>
-void rebuild_triangulation_3(Tr& tr, const std::vector<Eigen::Vector3d>& pts, const std::vector<std::array<int, 4>>& tets,
+void rebuild_triangulation_3(Tr& tr, const std::vector<Eigen::Vector3d>& pts0, const std::vector<std::array<int, 4>>& tets0,
                              std::vector<typename Tr::Vertex_handle>& vh)
 {
+  std::vector<Eigen::Vector3d> pts(pts0);
+  std::vector<std::array<int, 4>> tets(tets0);
+  const std::vector<std::array<int, 4>> outside = cells_outside_domain(pts, tets0);
+  tets.insert(tets.end(), outside.begin(), outside.end());
   typedef typename Tr::Vertex_handle Vertex_handle;
   typedef typename Tr::Cell_handle Cell_handle;
   typedef typename Tr::Geom_traits::Point_3 Bare_point;
@@ -296,8 +303,8 @@ Volume_boundary_3 import_c3t3(const C3T3& c3t3, double feature_angle, C3t3_impor
 }
 
 /// the triangulation of the complex rebuilt from the working mesh (exported as P, T, S with
-/// old_index), with the complex's subdomain indices and boundary patches; vh[i + 1] is the
-/// handle of P[i]
+/// old_index), with the complex's subdomain indices and boundary patches, and the cells outside
+/// the domain when its boundary is not one sphere; vh[i + 1] is the handle of P[i]
 template <typename C3T3>
 void rebuild_c3t3_cells(const Tet_mesh_3& m, const C3t3_import<C3T3>& in, const std::vector<Eigen::Vector3d>& P,
                         const std::vector<std::array<int, 4>>& T, const std::vector<int>& S,
@@ -308,10 +315,15 @@ void rebuild_c3t3_cells(const Tet_mesh_3& m, const C3t3_import<C3T3>& in, const 
   typedef typename Tr::Vertex_handle Vertex_handle;
   typedef typename Tr::Geom_traits::Point_3 Bare_point;
   Tr& tr = c3t3.triangulation();
+  // the cells outside the domain when its boundary is not one sphere (Domain_complement_3.h):
+  // their new vertices come after P, the cells get subdomain index 0 (outside the complex)
+  std::vector<Eigen::Vector3d> all_points(P);
+  const std::vector<std::array<int, 4>> outside = cells_outside_domain(all_points, T);
   std::vector<typename Tr::Point> points;
-  for(const auto& x : P) points.push_back(typename Tr::Point(Bare_point(x[0], x[1], x[2])));
+  for(const auto& x : all_points) points.push_back(typename Tr::Point(Bare_point(x[0], x[1], x[2])));
   std::vector<std::array<int, 5>> cells;
   for(std::size_t t = 0; t < T.size(); ++t) cells.push_back({{T[t][0], T[t][1], T[t][2], T[t][3], 0}});
+  for(const auto& c : outside) cells.push_back({{c[0], c[1], c[2], c[3], 0}});
   std::map<std::array<int, 3>, typename C3T3::Surface_patch_index> border;
   for(const auto& kv : m.boundary_face) {
     std::array<int, 3> f = {{new_id[kv.first.v[0]], new_id[kv.first.v[1]], new_id[kv.first.v[2]]}};
@@ -322,6 +334,7 @@ void rebuild_c3t3_cells(const Tet_mesh_3& m, const C3t3_import<C3T3>& in, const 
   c3t3.clear();
   if(!CGAL::build_triangulation<Tr, true>(tr, points, cells, border, vh))
     throw std::runtime_error("lct_optimize_mesh_3: rebuilding the triangulation failed");
+  for(std::size_t i = P.size(); i < all_points.size(); ++i) vh[i + 1]->set_dimension(-1); // outside the domain
   // subdomain indices (build_triangulation took the int field; set the complex's own)
   for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c) c->set_subdomain_index(typename C3T3::Subdomain_index());
   std::map<std::array<Vertex_handle, 4>, int> cell_sub;

@@ -7,7 +7,8 @@
 
 // TetGen 1.5 (Debian libtet1.5-dev; link with -ltet): constrained Delaunay tetrahedralisation of
 // a closed triangle surface with its vertices only on the boundary (switch Y: no Steiner point on
-// the boundary), the initial mesh of the paper's volume pipeline (Section 4).
+// the boundary), the initial mesh of the paper's volume pipeline (Section 4); and of a piecewise
+// linear complex with holes (the cells outside a domain, internal/Domain_complement_3.h).
 
 #ifndef TETLIBRARY
 #define TETLIBRARY
@@ -25,15 +26,14 @@ namespace CGAL {
 namespace LCT {
 namespace internal {
 
-/// Tetrahedralises the closed surface (points, faces) with switches pYQ (boundary kept as is), or,
-/// when `extra_switches` is given, pQ + extra_switches (TetGen's own quality meshing, boundary
-/// Steiner points allowed: the benchmark peer). The first points.size() output points are the
-/// input points; TetGen may add Steiner points after them. Output tetrahedra are positively
-/// oriented.
-/// \throws Invalid_input_error when TetGen fails (for example on a self-intersecting surface)
-inline void tetgen_tetrahedralize_surface(const std::vector<Vec<3>>& points, const std::vector<std::array<int, 3>>& faces,
-                                          std::vector<Vec<3>>& out_points, std::vector<std::array<int, 4>>& out_tets,
-                                          const std::string& extra_switches = "")
+/// Tetrahedralises the piecewise linear complex (points, polygonal facets) with TetGen's switches
+/// `switches` (with p), removing the regions of the hole points `holes`. The first points.size()
+/// output points are the input points; TetGen may add Steiner points after them. Output
+/// tetrahedra are positively oriented.
+/// \throws Invalid_input_error when TetGen fails (for example on self-intersecting facets)
+inline void tetgen_tetrahedralize_plc(const std::vector<Vec<3>>& points, const std::vector<std::vector<int>>& facets,
+                                      const std::vector<Vec<3>>& holes, const std::string& switches,
+                                      std::vector<Vec<3>>& out_points, std::vector<std::array<int, 4>>& out_tets)
 {
   tetgenio in, out;
   in.firstnumber = 0;
@@ -41,22 +41,27 @@ inline void tetgen_tetrahedralize_surface(const std::vector<Vec<3>>& points, con
   in.pointlist = new REAL[3 * points.size()];
   for(std::size_t i = 0; i < points.size(); ++i)
     for(int k = 0; k < 3; ++k) in.pointlist[3 * i + k] = points[i][k];
-  in.numberoffacets = int(faces.size());
-  in.facetlist = new tetgenio::facet[faces.size()];
-  in.facetmarkerlist = new int[faces.size()];
-  for(std::size_t f = 0; f < faces.size(); ++f) {
+  in.numberoffacets = int(facets.size());
+  in.facetlist = new tetgenio::facet[facets.size()];
+  in.facetmarkerlist = new int[facets.size()];
+  for(std::size_t f = 0; f < facets.size(); ++f) {
     tetgenio::facet& fa = in.facetlist[f];
     tetgenio::init(&fa);
     fa.numberofpolygons = 1;
     fa.polygonlist = new tetgenio::polygon[1];
     tetgenio::init(&fa.polygonlist[0]);
-    fa.polygonlist[0].numberofvertices = 3;
-    fa.polygonlist[0].vertexlist = new int[3];
-    for(int k = 0; k < 3; ++k) fa.polygonlist[0].vertexlist[k] = faces[f][k];
+    fa.polygonlist[0].numberofvertices = int(facets[f].size());
+    fa.polygonlist[0].vertexlist = new int[facets[f].size()];
+    for(std::size_t k = 0; k < facets[f].size(); ++k) fa.polygonlist[0].vertexlist[k] = facets[f][k];
     in.facetmarkerlist[f] = 1;
   }
-  std::string sw = (extra_switches.empty() ? std::string("pYQ") : std::string("pQ")) + extra_switches;
-  std::vector<char> buf(sw.begin(), sw.end());
+  if(!holes.empty()) {
+    in.numberofholes = int(holes.size());
+    in.holelist = new REAL[3 * holes.size()];
+    for(std::size_t i = 0; i < holes.size(); ++i)
+      for(int k = 0; k < 3; ++k) in.holelist[3 * i + k] = holes[i][k];
+  }
+  std::vector<char> buf(switches.begin(), switches.end());
   buf.push_back('\0');
   try {
     tetrahedralize(buf.data(), &in, &out);
@@ -78,6 +83,23 @@ inline void tetgen_tetrahedralize_surface(const std::vector<Vec<3>>& points, con
     if(signed_volume<3>({{out_points[T[0]], out_points[T[1]], out_points[T[2]], out_points[T[3]]}}) < 0) std::swap(T[2], T[3]);
     out_tets[t] = T;
   }
+}
+
+/// Tetrahedralises the closed surface (points, faces) with switches pYQ (boundary kept as is), or,
+/// when `extra_switches` is given, pQ + extra_switches (TetGen's own quality meshing, boundary
+/// Steiner points allowed: the benchmark peer). The first points.size() output points are the
+/// input points; TetGen may add Steiner points after them. Output tetrahedra are positively
+/// oriented.
+/// \throws Invalid_input_error when TetGen fails (for example on a self-intersecting surface)
+inline void tetgen_tetrahedralize_surface(const std::vector<Vec<3>>& points, const std::vector<std::array<int, 3>>& faces,
+                                          std::vector<Vec<3>>& out_points, std::vector<std::array<int, 4>>& out_tets,
+                                          const std::string& extra_switches = "")
+{
+  std::vector<std::vector<int>> facets;
+  facets.reserve(faces.size());
+  for(const auto& f : faces) facets.push_back({f[0], f[1], f[2]});
+  const std::string sw = (extra_switches.empty() ? std::string("pYQ") : std::string("pQ")) + extra_switches;
+  tetgen_tetrahedralize_plc(points, facets, {}, sw, out_points, out_tets);
 }
 
 } // namespace internal
