@@ -1,8 +1,9 @@
-// lct_adapt: one step of the adaptive loop. Reads a mesh (2D triangles or 3D tetrahedra) and
-// one or more P1 fields on it, recovers their Hessians, builds the metric (L^p at a target
-// complexity, or L^inf for an error tolerance; size, anisotropy and gradation bounds; several
-// fields intersected), remeshes the same domain with LCT (boundary, interfaces, corners and
-// references kept), and writes the new mesh, and if asked the metric and the fields on it.
+// lct_adapt: one step of the adaptive loop. Reads a mesh (2D triangles, 3D tetrahedra, or a
+// triangle surface in 3D) and one or more P1 fields on it, recovers their Hessians (tangential
+// on a surface), builds the metric (L^p at a target complexity, or L^inf for an error tolerance;
+// size, anisotropy and gradation bounds; several fields intersected), remeshes the same domain
+// with LCT (boundary, interfaces, feature lines, corners and references kept), and writes the new
+// mesh, and if asked the metric and the fields on it.
 //
 //   lct_adapt --mesh m.mesh --field u.sol --complexity 2000 -o new.mesh --field-out u_new.sol
 #include "lct_tool_arguments.h"
@@ -11,6 +12,12 @@
 #include <CGAL/LCT/Hessian_recovery.h>
 #include <CGAL/LCT/Metric_operations.h>
 #include <CGAL/LCT/Interpolated_metric_field.h>
+#include <CGAL/LCT/Interpolated_surface_metric_field.h>
+#include <CGAL/LCT/Quality_report_surface.h>
+#include <CGAL/LCT/IO/Surface_mesh_input.h>
+#include <CGAL/Polygon_mesh_processing/anisotropic_remeshing.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
 #include <CGAL/LCT/Quality_report_2.h>
 #include <CGAL/LCT/Quality_report_3.h>
 #include <CGAL/LCT/IO/Medit.h>
@@ -35,18 +42,23 @@ static void usage(std::ostream& os)
   os << "usage: lct_adapt --mesh M.mesh --field U.sol [--field V.sol ...] (--complexity N | --vertices N | --error E)\n"
         "                 -o OUT.mesh [options]\n"
         "  --mesh M.mesh           the mesh the fields live on: 2D Triangles (Edges = boundary and interfaces, with\n"
-        "                          their references) or 3D Tetrahedra (Triangles = boundary faces with references);\n"
+        "                          their references), 3D Tetrahedra (Triangles = boundary faces with references), or\n"
+        "                          a 3D surface: Triangles and no Tetrahedra (Edges = feature lines; edges between\n"
+        "                          triangle references and creases of 60 degrees or more are feature lines too);\n"
         "                          Medit .mesh or Gmsh .msh\n"
         "  --field U.sol           Medit .sol, SolAtVertices with scalar fields (type 1; each one is a field), as\n"
         "                          written by FreeFem++'s savesol or MMG; several fields: their metrics are intersected\n"
         "  --complexity N          target complexity of the metric (integral of sqrt det M; about 1.15 N vertices in\n"
-        "                          2D, 1.6 N in 3D)\n"
+        "                          2D and on surfaces, 1.6 N in 3D)\n"
         "  --vertices N            aim at N vertices (the mesher scales the metric to hit it)\n"
         "  --error E               L^inf interpolation error tolerance (M = c_d/E |H|) instead of a complexity\n"
         "  --norm P                L^p norm of the interpolation error the metric is optimal for (default 2)\n"
         "  --hmin H  --hmax H      size bounds (default: none, the bounding-box diagonal)\n"
         "  --max-anisotropy A      largest ratio of the sizes along the principal directions (default: none)\n"
         "  --gradation G           metric-space gradation ratio (as MMG's -hgrad; default: none)\n"
+        "  --hausdorff E           surfaces: the metric is intersected with the geometric one of chords sagging by\n"
+        "                          E times the bounding-box diagonal (sizes sqrt(8 E diag / |k|) along the principal\n"
+        "                          curvatures, as MMG's -hausd; default 1e-3, 0: none)\n"
         "  --time-limit S          seconds for the remeshing\n"
         "  -o OUT.mesh             the new mesh (Medit .mesh or Gmsh .msh)\n"
         "  --metric-out F.sol      the metric on the input mesh (SolAtVertices, symmetric tensors)\n"
@@ -62,6 +74,7 @@ struct Options
   std::string mesh, out, metric_out, field_out;
   std::vector<std::string> fields;
   double complexity = 0, error = 0, norm = 2, hmin = 0, hmax = 0, anisotropy = 0, gradation = 0, time_limit = 0;
+  double hausdorff = 1e-3; // surfaces: the geometric metric's tolerance, relative to the diagonal (0: none)
   std::size_t vertices = 0;
   bool quiet = false, metric_only = false;
 };
@@ -439,6 +452,182 @@ static int run_3(const Options& o, const CGAL::LCT::IO::Medit_mesh& m)
   return 0;
 }
 
+/// the metric at the vertices of a triangle surface: as build_metric, in each vertex's tangent
+/// frame (surface_hessian_metrics; several fields intersected there, then scaled back)
+static std::vector<Eigen::Matrix3d> build_surface_metric(const Options& o, const std::vector<Eigen::Vector3d>& p,
+                                                         const std::vector<std::array<int, 3>>& t,
+                                                         const std::vector<std::vector<double>>& fields)
+{
+  namespace in = CGAL::LCT::internal;
+  const double N = o.complexity > 0 ? o.complexity : o.vertices / 1.15;
+  const double inf = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d lo = p[0], hi = p[0];
+  for(const auto& x : p) { lo = lo.cwiseMin(x); hi = hi.cwiseMax(x); }
+  const double hmax = o.hmax > 0 ? o.hmax : (hi - lo).norm();
+  const double aniso = o.anisotropy > 0 ? o.anisotropy : inf;
+  const auto base = lct::minimum_size(o.hmin).maximum_size(hmax).maximum_anisotropy(aniso).norm_exponent(o.norm);
+  auto one_field = [&](const std::vector<double>& u, bool graded) {
+    const auto H = CGAL::LCT::recover_surface_hessians(p, t, u);
+    if(o.error > 0)
+      return graded ? CGAL::LCT::surface_hessian_metrics(p, t, H, base.interpolation_error(o.error).gradation(o.gradation))
+                    : CGAL::LCT::surface_hessian_metrics(p, t, H, base.interpolation_error(o.error));
+    return graded ? CGAL::LCT::surface_hessian_metrics(p, t, H, base.target_complexity(N).gradation(o.gradation))
+                  : CGAL::LCT::surface_hessian_metrics(p, t, H, base.target_complexity(N));
+  };
+  if(fields.size() == 1) return one_field(fields[0], o.gradation > 1);
+  // several fields: each one's metric in the tangent frames, intersected, then bounded, graded
+  // and (for a complexity) scaled back to it, as the 2D and 3D steps do
+  const auto F = in::surface_frames(p, t);
+  std::vector<Eigen::Matrix2d> M;
+  for(const auto& u : fields) {
+    const auto Mf = one_field(u, false);
+    for(std::size_t v = 0; v < p.size(); ++v) {
+      const Eigen::Matrix2d m = F[v].transpose() * Mf[v] * F[v];
+      if(M.size() < p.size()) M.push_back(m);
+      else M[v] = CGAL::LCT::intersect_metrics<2>(M[v], m);
+    }
+  }
+  const std::string who = "lct_adapt";
+  if(o.error > 0) {
+    const in::Metric_bounds bounds(o.gradation > 1 ? base.gradation(o.gradation) : base, p, who);
+    bounds.apply<2, 3>(p, o.gradation > 1 ? in::simplex_edges<3>(t) : std::vector<std::array<int, 2>>(), F, M);
+  } else {
+    const in::Metric_bounds bounds(o.gradation > 1 ? base.gradation(o.gradation) : base, p, who);
+    M = in::scale_to_complexity_in_frames<2, 3, 3>(p, t, M, F, N, bounds, who);
+  }
+  std::vector<Eigen::Matrix3d> R(p.size());
+  for(std::size_t v = 0; v < p.size(); ++v) R[v] = F[v] * M[v] * F[v].transpose();
+  return R;
+}
+
+/// the metric of a surface intersected with its geometric metric (as MMG's -hausd): sizes
+/// h_i = sqrt(8 eps / |k_i|) along the principal directions, for which a chord sags by eps
+/// (the absolute tolerance: `hausdorff` times the bounding-box diagonal)
+static std::vector<Eigen::Matrix3d> with_geometric_metric(const std::vector<Eigen::Vector3d>& p, const std::vector<std::array<int, 3>>& t,
+                                                          std::vector<Eigen::Matrix3d> M, double hausdorff)
+{
+  namespace in = CGAL::LCT::internal;
+  if(!(hausdorff > 0)) return M;
+  Eigen::Vector3d lo = p[0], hi = p[0];
+  for(const auto& x : p) { lo = lo.cwiseMin(x); hi = hi.cwiseMax(x); }
+  const double eps = hausdorff * (hi - lo).norm();
+  const auto curv = in::estimate_curvature_tensors(p, t, 2);
+  const auto F = in::surface_frames(p, t);
+  for(std::size_t v = 0; v < p.size(); ++v) {
+    const Eigen::Matrix2d g = F[v].transpose() * in::curvature_metric(curv[v], 1e-4) * F[v] / (8. * eps);
+    const Eigen::Matrix2d m = F[v].transpose() * M[v] * F[v];
+    if(!g.allFinite()) continue; // a vertex whose curvature could not be estimated keeps its metric
+    M[v] = F[v] * CGAL::LCT::intersect_metrics<2>(m, g) * F[v].transpose();
+  }
+  return M;
+}
+
+/// a triangle surface: its features (the input's Edges, the borders between triangle references,
+/// creases of 60 degrees or more) and corners (Corners, RequiredVertices) are kept; vertices stay
+/// on the input surface, the tensors are interpolated at the closest point
+static int run_surface(const Options& o, const CGAL::LCT::IO::Medit_mesh& m)
+{
+  typedef Eigen::Vector3d P3;
+  typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+  typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+  const std::vector<P3> p0 = points_of<3>(m);
+  {
+    // the surface is checked (non-manifold, inconsistently oriented, degenerate) before the
+    // Hessians are recovered on it; every vertex must be on a triangle (the fields are per vertex)
+    std::vector<char> used(p0.size(), 0);
+    for(const auto& tr : m.triangles)
+      for(int v : tr) if(v >= 0 && std::size_t(v) < p0.size()) used[v] = 1;
+    for(std::size_t v = 0; v < p0.size(); ++v)
+      if(!used[v]) throw Invalid_input_error("vertex " + std::to_string(v + 1) + " is on no triangle of the surface");
+    CGAL::LCT::internal::Triangle_mesh<3> check;
+    CGAL::LCT::internal::build_surface_mesh(p0, m.triangles, {}, {}, check);
+  }
+  const auto fields = read_fields(o, 3, p0.size());
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<Eigen::Matrix3d> M =
+    with_geometric_metric(p0, m.triangles, build_surface_metric(o, p0, m.triangles, fields), o.hausdorff);
+  if(o.metric_only) return write_metric_3(o.metric_out, M);
+  const CGAL::LCT::Interpolated_surface_metric_field metric(p0, m.triangles, M);
+
+  Mesh mesh;
+  std::vector<Mesh::Vertex_index> vid;
+  for(const auto& x : p0) vid.push_back(mesh.add_vertex(K::Point_3(x[0], x[1], x[2])));
+  for(const auto& tr : m.triangles)
+    if(mesh.add_face(vid[tr[0]], vid[tr[1]], vid[tr[2]]) == Mesh::null_face())
+      throw Invalid_input_error("the triangles do not form an oriented 2-manifold");
+  auto ecm = mesh.add_property_map<Mesh::Edge_index, bool>("e:feature", false).first;
+  auto vcm = mesh.add_property_map<Mesh::Vertex_index, bool>("v:corner", false).first;
+  CGAL::LCT::IO::mark_feature_edges(mesh, ecm, 60.);
+  for(const auto& e : m.edges) {
+    const auto h = mesh.halfedge(vid[e[0]], vid[e[1]]);
+    if(h == Mesh::null_halfedge())
+      throw Invalid_input_error("edge (" + std::to_string(e[0] + 1) + ", " + std::to_string(e[1] + 1) + ") is no edge of a triangle");
+    ecm[mesh.edge(h)] = true;
+  }
+  if(m.triangle_refs.size() == m.triangles.size())
+    for(auto e : mesh.edges()) {
+      const auto h = mesh.halfedge(e);
+      if(mesh.is_border(e)) continue;
+      if(m.triangle_refs[std::size_t(mesh.face(h))] != m.triangle_refs[std::size_t(mesh.face(mesh.opposite(h)))]) ecm[e] = true;
+    }
+  std::vector<int> corners = m.corners;
+  corners.insert(corners.end(), m.required_vertices.begin(), m.required_vertices.end());
+  for(int c : corners) vcm[vid[c]] = true;
+  const auto np = lct::number_of_vertices(o.vertices).maximum_running_time(o.time_limit).visitor(Progress{o.quiet})
+                    .edge_is_constrained_map(ecm).vertex_is_constrained_map(vcm);
+  const CGAL::Mesh_optimization_return_code rc = CGAL::Polygon_mesh_processing::anisotropic_remeshing(faces(mesh), metric, mesh, np);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  std::vector<P3> p;
+  std::vector<std::array<int, 3>> f;
+  CGAL::LCT::Curvature_metric_field_3::to_arrays(mesh, p, f);
+  std::map<Mesh::Vertex_index, int> id;
+  for(auto v : mesh.vertices()) { const int i = int(id.size()); id[v] = i; }
+  CGAL::LCT::IO::Medit_mesh out;
+  out.dimension = 3;
+  for(const auto& x : p) out.vertices.push_back({{x[0], x[1], x[2]}});
+  out.vertex_refs.assign(p.size(), 0);
+  out.triangles = f;
+  // triangle references: the input triangle closest to each new triangle's centroid
+  const auto& ref = metric.reference();
+  for(const auto& tr : f) {
+    const int k = ref.locate((p[tr[0]] + p[tr[1]] + p[tr[2]]) / 3.).face;
+    const int in = ref.input_face(k);
+    out.triangle_refs.push_back(m.triangle_refs.size() == m.triangles.size() ? m.triangle_refs[std::size_t(in)] : 0);
+  }
+  // feature lines as Edges, with the reference of the closest input edge (1 where the input had none)
+  std::vector<std::array<int, 3>> in_edges; // the input's Edges as flat triangles, for closest_facets
+  for(const auto& e : m.edges) in_edges.push_back({{e[0], e[1], e[1]}});
+  for(auto e : mesh.edges())
+    if(ecm[e]) out.edges.push_back({{id[mesh.vertex(e, 0)], id[mesh.vertex(e, 1)]}});
+  std::vector<P3> mids;
+  for(const auto& e : out.edges) mids.push_back((p[e[0]] + p[e[1]]) / 2.);
+  const auto near = in_edges.empty() ? std::vector<int>(mids.size(), -1) : closest_facets<3>(p0, in_edges, mids);
+  for(std::size_t e = 0; e < out.edges.size(); ++e)
+    out.edge_refs.push_back(near[e] >= 0 && std::size_t(near[e]) < m.edge_refs.size() ? m.edge_refs[near[e]] : 1);
+  for(int c : corners) // the corners are kept: the output vertex at the same place
+    for(std::size_t v = 0; v < p.size(); ++v)
+      if((p[v] - p0[c]).norm() == 0) { out.corners.push_back(int(v)); break; }
+  CGAL::LCT::IO::write_mesh_file(o.out, out);
+  if(!o.metric_out.empty()) write_metric_3(o.metric_out, M);
+  if(!o.field_out.empty()) {
+    std::vector<std::vector<double>> fo;
+    for(const auto& u : fields) {
+      std::vector<double> uo;
+      for(const auto& x : p) uo.push_back(metric.interpolate(u, x));
+      fo.push_back(uo);
+    }
+    write_fields(o.field_out, 3, fo);
+  }
+  const auto q = CGAL::LCT::compute_quality_report_surface(p, f, metric, &ref);
+  std::cerr << "lct_adapt: " << q.vertices << " vertices, " << q.triangles << " triangles on the surface in " << seconds
+            << " s (return code " << int(rc) << ")\n"
+            << "  xi    min/avg " << q.xi.min << " / " << q.xi.avg << "\n"
+            << "  theta min/avg " << q.theta.min << " / " << q.theta.avg << " deg, " << q.percent_theta_below_30
+            << "% below 30 deg; D_H " << q.hausdorff << " of the diagonal\n";
+  return 0;
+}
+
 int main(int argc, char** argv)
 {
   std::vector<std::string> args(argv + 1, argv + argc);
@@ -483,6 +672,10 @@ int main(int argc, char** argv)
         if(!(o.gradation > 1)) throw Invalid_input_error("--gradation must be greater than 1");
       }
       else if(a == "--time-limit") o.time_limit = positive("");
+      else if(a == "--hausdorff") {
+        o.hausdorff = parse_number(value(), a);
+        if(!(o.hausdorff >= 0 && o.hausdorff < 1)) throw Invalid_input_error("--hausdorff must be in [0, 1)");
+      }
       else if(a == "-o") o.out = value();
       else if(a == "--metric-out") o.metric_out = value();
       else if(a == "--field-out") o.field_out = value();
@@ -503,7 +696,8 @@ int main(int argc, char** argv)
       std::cerr << "lct_adapt: " << o.mesh << ": " << m.vertices.size() << " vertices, " << o.fields.size()
                 << " field file(s)\n";
     try {
-      return m.dimension == 2 ? run_2(o, m) : run_3(o, m);
+      if(m.dimension == 2) return run_2(o, m);
+      return m.tetrahedra.empty() && !m.triangles.empty() ? run_surface(o, m) : run_3(o, m);
     } catch(const CGAL::LCT::File_format_error&) { throw; }
     catch(const Invalid_input_error& e) { throw Invalid_input_error(o.mesh + ": " + e.what()); }
   } catch(const Invalid_input_error& e) {

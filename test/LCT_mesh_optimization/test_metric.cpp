@@ -12,6 +12,7 @@
 #include "lct_test_tools.h"
 
 #include <cmath>
+#include <functional>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -681,6 +682,94 @@ TEST(Metric_LctAdapt, VolumeStepKeepsTheBoundaryReferences)
   }
   EXPECT_EQ(seen.size(), 6u);
   for(int r : o.tetrahedron_refs) EXPECT_EQ(r, 3);
+}
+
+// the L2 norm over a sphere's triangulation of (P1 interpolant of u) - u, u taken at the sample's
+// projection on the unit sphere (28 barycentric samples per triangle)
+double sphere_l2_interpolation_error(const std::vector<P3>& p, const std::vector<std::array<int, 3>>& t,
+                                     const std::function<double(const P3&)>& u)
+{
+  double s = 0;
+  for(const auto& tr : t) {
+    const double area = 0.5 * (p[tr[1]] - p[tr[0]]).cross(p[tr[2]] - p[tr[0]]).norm();
+    double e2 = 0;
+    int n = 0;
+    for(int i = 0; i <= 6; ++i)
+      for(int j = 0; i + j <= 6; ++j, ++n) {
+        const double b1 = i / 6., b2 = j / 6., b0 = 1 - b1 - b2;
+        const P3 x = b0 * p[tr[0]] + b1 * p[tr[1]] + b2 * p[tr[2]];
+        const double e = b0 * u(p[tr[0]]) + b1 * u(p[tr[1]]) + b2 * u(p[tr[2]]) - u(x.normalized());
+        e2 += e * e;
+      }
+    s += area * e2 / n;
+  }
+  return std::sqrt(s);
+}
+
+TEST(Metric_LctAdapt, SurfaceStepFollowsTheFrontOnTheSurface)
+{
+  LCT_REQUIRE_TOOLS();
+  const std::string dir = ::testing::TempDir();
+  std::vector<P3> p;
+  lct_test::Faces t;
+  lct_test::icosphere(4, 1., p, t); // 2562 vertices
+  CGAL::LCT::IO::Medit_mesh m;
+  m.dimension = 3;
+  for(const auto& x : p) { m.vertices.push_back({{x[0], x[1], x[2]}}); m.vertex_refs.push_back(0); }
+  m.triangles = t;
+  for(const auto& tr : t) m.triangle_refs.push_back((p[tr[0]] + p[tr[1]] + p[tr[2]])[2] > 0 ? 2 : 1);
+  auto u = [](const P3& x) { return std::tanh(20 * (x[2] - 0.3)); };
+  std::vector<double> uv;
+  for(const auto& x : p) uv.push_back(u(x));
+  CGAL::LCT::IO::write_medit_mesh(dir + "adapt_s_in.mesh", m);
+  write_scalar_sol(dir + "adapt_s_u.sol", 3, uv);
+  ASSERT_EQ(run_adapt("--mesh " + dir + "adapt_s_in.mesh --field " + dir + "adapt_s_u.sol --vertices 1500 -o " + dir +
+                      "adapt_s_out.mesh --field-out " + dir + "adapt_s_uo.sol --metric-out " + dir + "adapt_s_m.sol"), 0);
+  const auto o = CGAL::LCT::IO::read_medit_mesh(dir + "adapt_s_out.mesh");
+  std::vector<P3> q;
+  for(const auto& v : o.vertices) q.emplace_back(v[0], v[1], v[2]);
+  EXPECT_NEAR(double(q.size()), 1500., 150.);
+  ASSERT_TRUE(o.tetrahedra.empty());
+  ASSERT_EQ(o.triangles.size(), 2 * q.size() - 4); // a closed surface of genus 0
+  // on the input surface (no point of it is nearer the centre than the nearest plane of its
+  // faces), and no chord of the result cuts across the sphere (the geometric metric, --hausdorff 1e-3)
+  double depth = 1;
+  for(const auto& tr : t)
+    depth = std::min(depth, std::abs((p[tr[1]] - p[tr[0]]).cross(p[tr[2]] - p[tr[0]]).normalized().dot(p[tr[0]])));
+  for(const auto& x : q) {
+    EXPECT_LE(x.norm(), 1 + 1e-9);
+    EXPECT_GE(x.norm(), depth - 1e-9);
+  }
+  double sag = 0;
+  for(const auto& tr : o.triangles) sag = std::max(sag, 1 - ((q[tr[0]] + q[tr[1]] + q[tr[2]]) / 3).norm());
+  EXPECT_LT(sag, 0.02);
+  // the adapted 1500 vertices interpolate the front far better than the uniform 2562
+  const double e_in = sphere_l2_interpolation_error(p, t, u), e_out = sphere_l2_interpolation_error(q, o.triangles, u);
+  std::printf("surface step: %zu -> %zu vertices, L2 interpolation error %.4g -> %.4g, largest sag %.3g\n", p.size(), q.size(),
+              e_in, e_out, sag);
+  EXPECT_LT(e_out, 0.3 * e_in);
+  // references: each triangle keeps its hemisphere's (away from the input's ragged border)
+  ASSERT_EQ(o.triangle_refs.size(), o.triangles.size());
+  std::set<int> seen;
+  for(std::size_t k = 0; k < o.triangles.size(); ++k) {
+    const double z = ((q[o.triangles[k][0]] + q[o.triangles[k][1]] + q[o.triangles[k][2]]) / 3)[2];
+    if(std::abs(z) > 0.15) EXPECT_EQ(o.triangle_refs[k], z > 0 ? 2 : 1) << "triangle " << k;
+    seen.insert(o.triangle_refs[k]);
+  }
+  EXPECT_EQ(seen, (std::set<int>{1, 2}));
+  EXPECT_FALSE(o.edges.empty()); // the border between the references is a feature line
+  // the field on the new vertices (the P1 field of the uniform mesh there: its error across the front)
+  const auto so = CGAL::LCT::IO::read_medit_sol(dir + "adapt_s_uo.sol");
+  ASSERT_EQ(so.n_vertices, q.size());
+  for(std::size_t v = 0; v < q.size(); ++v) EXPECT_NEAR(so.values[v], u(q[v]), 0.25) << "vertex " << v;
+  EXPECT_EQ(CGAL::LCT::IO::read_medit_sol(dir + "adapt_s_m.sol").n_vertices, p.size());
+  // bad input: a vertex on no triangle
+  m.vertices.push_back({{3., 0., 0.}});
+  m.vertex_refs.push_back(0);
+  uv.push_back(0.);
+  CGAL::LCT::IO::write_medit_mesh(dir + "adapt_s_bad.mesh", m);
+  write_scalar_sol(dir + "adapt_s_bad.sol", 3, uv);
+  EXPECT_EQ(run_adapt("--mesh " + dir + "adapt_s_bad.mesh --field " + dir + "adapt_s_bad.sol --vertices 1500 -o " + dir + "x.mesh"), 2);
 }
 #endif
 
