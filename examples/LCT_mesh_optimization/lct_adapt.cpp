@@ -86,7 +86,8 @@ struct Progress
   {
     if(quiet) return;
     std::cerr << "  iteration " << i.iteration << ": " << i.vertices << " vertices, +" << i.splits << " splits, -"
-              << i.collapses << " collapses, " << i.flips << " flips, " << i.moves << " moves, " << i.seconds << " s\n";
+              << i.collapses << " collapses, " << i.flips << " flips, " << i.moves << " moves, " << i.seconds << " s"
+              << lct_tool::time_left(i.seconds_left) << "\n";
   }
 };
 

@@ -72,7 +72,8 @@ struct Progress
     if(*expected > 0) std::cerr << " (of about " << std::llround(*expected) << ")";
     std::cerr << ", " << i.triangles
               << " triangles, +" << i.splits << " splits, -" << i.collapses << " collapses, " << i.flips
-              << " flips, " << i.moves << " moves, energy " << i.energy << ", " << i.seconds << " s\n";
+              << " flips, " << i.moves << " moves, energy " << i.energy << ", " << i.seconds << " s"
+              << lct_tool::time_left(i.seconds_left) << "\n";
   }
 };
 

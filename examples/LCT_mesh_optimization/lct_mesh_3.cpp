@@ -75,7 +75,7 @@ struct Progress
     if(quiet) return;
     std::cerr << "  iteration " << i.iteration << ": " << i.vertices << " vertices, " << i.triangles << " tets, "
               << i.splits << " splits, " << i.collapses << " collapses, " << i.flips << " flips, " << i.moves
-              << " moves, E = " << i.energy << ", " << i.seconds << " s\n";
+              << " moves, E = " << i.energy << ", " << i.seconds << " s" << lct_tool::time_left(i.seconds_left) << "\n";
   }
 };
 

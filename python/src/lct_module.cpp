@@ -393,6 +393,7 @@ struct Py_visitor
     d["moves"] = i.moves;
     d["energy"] = i.energy;
     d["seconds"] = i.seconds;
+    d["seconds_left"] = i.seconds_left;
     const py::handle f(callback); // (not `py::handle(callback)(d)`: that declares a variable)
     f(d);
   }

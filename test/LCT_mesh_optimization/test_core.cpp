@@ -8,6 +8,7 @@
 // Interpolated_metric_field_2 and the paper's analytic metrics. Closed forms, exact quadrature and
 // finite differences; no CGAL mesh type is involved.
 
+#include <CGAL/LCT/internal/Alternating_driver.h>
 #include <CGAL/LCT/internal/core.h>
 #include <CGAL/LCT/internal/line_search.h>
 #include <CGAL/LCT/internal/metric_tensors.h>
@@ -1582,3 +1583,25 @@ TEST(Core_TriangleQuality, BoundedAndAffineInvariant)
 }
 
 } // namespace
+
+// The progress lines' estimate of the time left (issue 15, item 5): none at the first iteration
+// nor while the refinement changes 5% of the vertices or more; then the closed form of the
+// geometric model (iterations left from the decay of the changes and of the convergence measure,
+// durations shrinking by the ratio of the last two)
+TEST(Core_Progress, RemainingTimeEstimateFollowsTheTrend)
+{
+  CGAL::LCT::internal::Remaining_time_estimate e;
+  EXPECT_LT(e.update(1.0, 1000, 1000, 3, true, 50, 1.0, 0.02), 0.);  // first iteration
+  EXPECT_LT(e.update(2.0, 600, 10000, 3, true, 50, 1.0, 0.02), 0.);  // 6% of the vertices changed
+  // duration 0.5 after 1.0: ratio 0.5; changes 600 -> 100: n_reg = log(3/100)/log(1/6); the
+  // convergence measure 1 -> 0.1 (ratio 0.1): n_conv = log(0.2)/log(0.1); n = max + 1
+  const double n = std::log(3. / 100.) / std::log(100. / 600.) + 1.;
+  EXPECT_NEAR(e.update(2.5, 100, 10000, 3, true, 50, 0.1, 0.02), 0.5 * 0.5 * (1 - std::pow(0.5, n)) / 0.5, 1e-12);
+  // settled (no regularisation, converged): one iteration left, 0.3 times the last (ratio floor)
+  EXPECT_NEAR(e.update(2.6, 0, 10000, 3, false, 50, 0.01, 0.02), 0.1 * 0.3, 1e-12);
+  // the regularisation's cap bounds the iterations: a slowly falling count with 2 iterations left
+  CGAL::LCT::internal::Remaining_time_estimate f;
+  f.update(1.0, 400, 10000, 3, true, 3, 0.01, 0.02);
+  f.update(2.0, 390, 10000, 3, true, 3, 0.01, 0.02);
+  EXPECT_NEAR(f.update(3.0, 380, 10000, 3, true, 2, 0.01, 0.02), 1.0 * 3, 1e-12); // duration ratio 1: 3 x 1 s
+}
