@@ -298,8 +298,28 @@ public:
   double star_min_dihedral(int v, const Point& p, const Tensor& Mp, Criterion c = DIHEDRAL,
                            double stop_at = -std::numeric_limits<double>::infinity()) const;
   bool perturb(int v, Criterion c = DIHEDRAL);
-  double boundary_faces_deviation(int v, const Point& p) const;
-  bool boundary_faces_within_tolerance(int v, const Point& p) const;
+  /// the distances of edge midpoints to a patch already measured: (x, y, patch) -> distance;
+  /// x is v's other end for the edges of v (spokes), with y = -1
+  struct Midpoint_distances
+  {
+    std::vector<std::array<int, 3>> key;
+    std::vector<double> d;
+    const double* find(int x, int y, int patch) const
+    {
+      for(std::size_t i = 0; i < key.size(); ++i)
+        if(key[i][0] == x && key[i][1] == y && key[i][2] == patch) return &d[i];
+      return nullptr;
+    }
+    void add(int x, int y, int patch, double v) { key.push_back({{x, y, patch}}); d.push_back(v); }
+    void clear() { key.clear(); d.clear(); }
+  };
+  /// `rims`: the distances of the midpoints of the edges opposite v, which do not move with v
+  /// (kept over a perturbation's trials)
+  double boundary_faces_deviation(int v, const Point& p, Midpoint_distances* rims = nullptr) const;
+  /// `current`: a cache of the deviation at v's own position (negative: not yet known); `at_p`:
+  /// the deviation at p, computed on the way; `rims` as boundary_faces_deviation()
+  bool boundary_faces_within_tolerance(int v, const Point& p, double* current = nullptr, double* at_p = nullptr,
+                                       Midpoint_distances* rims = nullptr) const;
   bool remove_boundary_sliver(int t);
   void sliver_pass(double bound, bool with_perturbation = true, int rounds = -1);
   void radius_edge_pass();
@@ -319,6 +339,7 @@ private:
   std::vector<int> m_moved, m_nbrs, m_tmp, m_ring, m_ring_tets;
   std::vector<Star_simplex<3>> m_star;
   mutable std::size_t m_star_worst = 0; // star_min_dihedral: where the last minimum was
+  mutable Midpoint_distances m_spokes;  // boundary_faces_deviation: the midpoints of v's edges
   std::vector<Tet> m_new, m_old;
   std::vector<char> m_in_stack;
   std::vector<char> m_error_changed; // per vertex: moved or re-linked since the last error scan

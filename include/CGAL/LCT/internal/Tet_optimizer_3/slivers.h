@@ -57,21 +57,38 @@ double Tet_optimizer_3<MetricField>::star_min_dihedral(int v, const Point& p, co
   return q;
 }
 
-/// the largest deviation from their patch (face_deviation) of the boundary faces around v, with v at p
+/// the largest deviation from their patch (face_deviation) of the boundary faces around v, with v
+/// at p; the midpoint of an edge shared by two of these faces on one patch is measured once
 template <typename MetricField>
-double Tet_optimizer_3<MetricField>::boundary_faces_deviation(int v, const Point& p) const
+double Tet_optimizer_3<MetricField>::boundary_faces_deviation(int v, const Point& p, Midpoint_distances* rims) const
 {
   const Tet_mesh_3& m = m_mesh;
   double d = 0.;
+  m_spokes.clear();
   for(int t : m.inc[v]) {
     const Tet& T = m.tet[t];
     for(int k = 0; k < 4; ++k) {
       if(T[k] == v) continue; // the face opposite v does not contain it
-      const int a = T[(k + 1) % 4], b = T[(k + 2) % 4], c = T[(k + 3) % 4];
-      const int patch = m.face_patch(a, b, c);
+      const int f[3] = {T[(k + 1) % 4], T[(k + 2) % 4], T[(k + 3) % 4]};
+      const int patch = m.face_patch(f[0], f[1], f[2]);
       if(patch < 0) continue;
       auto at = [&](int x) -> const Point& { return x == v ? p : m.point[x]; };
-      d = std::max(d, face_deviation(patch, at(a), at(b), at(c)));
+      // as face_deviation: the three edge midpoints and the centre
+      for(int e = 0; e < 3; ++e) {
+        const int x = f[e], y = f[(e + 1) % 3];
+        const bool spoke = x == v || y == v;
+        Midpoint_distances* memo = spoke ? &m_spokes : rims;
+        const int kx = spoke ? (x == v ? y : x) : std::min(x, y), ky = spoke ? -1 : std::max(x, y);
+        const double* known = memo ? memo->find(kx, ky, patch) : nullptr;
+        double de;
+        if(known) de = *known;
+        else {
+          de = m_b.distance(TET_SURFACE, patch, Point(0.5 * (at(x) + at(y))));
+          if(memo) memo->add(kx, ky, patch, de);
+        }
+        d = std::max(d, de);
+      }
+      d = std::max(d, m_b.distance(TET_SURFACE, patch, Point((at(f[0]) + at(f[1]) + at(f[2])) / 3.)));
     }
   }
   return d;
@@ -81,11 +98,17 @@ double Tet_optimizer_3<MetricField>::boundary_faces_deviation(int v, const Point
 /// farther than they are (a face beyond it is the error control's to split). Piecewise-linear
 /// boundaries only, as error_split_pass().
 template <typename MetricField>
-bool Tet_optimizer_3<MetricField>::boundary_faces_within_tolerance(int v, const Point& p) const
+bool Tet_optimizer_3<MetricField>::boundary_faces_within_tolerance(int v, const Point& p, double* current, double* at_p,
+                                                                    Midpoint_distances* rims) const
 {
   if(m_b.surface_projector) return true; // as the error control: piecewise-linear boundaries only
-  const double d = boundary_faces_deviation(v, p);
-  return d <= m_tol || d <= boundary_faces_deviation(v, m_mesh.point[v]);
+  const double d = boundary_faces_deviation(v, p, rims);
+  if(at_p) *at_p = d;
+  if(d <= m_tol) return true;
+  if(current && *current >= 0.) return d <= *current;
+  const double c = boundary_faces_deviation(v, m_mesh.point[v], rims);
+  if(current) *current = c;
+  return d <= c;
 }
 
 /// random perturbations of v (in its constraint space, projected back), kept when the smallest
@@ -104,6 +127,9 @@ bool Tet_optimizer_3<MetricField>::perturb(int v, Criterion c)
   bool improved = false;
   double q = q0;
   const int trials = c == RADIUS_EDGE ? 8 : 24;
+  // the deviation of v's boundary faces where v is (computed once) and at the trial point
+  double d_current = -1., d_trial = -1.;
+  Midpoint_distances rims; // v's rim edges do not move during the trials
   for(int trial = 0; trial < trials; ++trial) {
     const double r = lmin * (trial < trials / 2 ? 0.1 : 0.03);
     // the three draws in a fixed order (the order of evaluation of function arguments is
@@ -114,11 +140,11 @@ bool Tet_optimizer_3<MetricField>::perturb(int v, Criterion c)
     Point p = m.point[v] + d;
     if(m.kind[v] == TET_SURFACE || m.kind[v] == TET_CURVE) {
       p = m_b.project(m.kind[v], m.ref[v], p);
-      if(!boundary_faces_within_tolerance(v, p)) continue;
+      if(!boundary_faces_within_tolerance(v, p, &d_current, &d_trial, &rims)) continue;
     }
     const Tensor Mp = metric_at(p);
     const double qn = star_min_dihedral(v, p, Mp, c, q + 1e-9);
-    if(qn > q + 1e-9) { m.point[v] = p; m.tensor[v] = Mp; q = qn; improved = true; }
+    if(qn > q + 1e-9) { m.point[v] = p; m.tensor[v] = Mp; q = qn; improved = true; d_current = d_trial; }
   }
   if(improved) m.stamp_star(v);
   return improved;
