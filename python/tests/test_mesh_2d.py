@@ -114,7 +114,9 @@ def test_callback(square):
     seen = []
     r = lct.mesh_2d([square], "uniform", target_edge_length=0.1, callback=seen.append)
     assert seen and seen[-1]["vertices"] == r.report["vertices"]
-    assert {"iteration", "splits", "collapses", "flips", "moves", "energy", "seconds"} <= set(seen[0])
+    assert {"iteration", "splits", "collapses", "flips", "moves", "energy", "seconds", "seconds_left"} <= set(seen[0])
+    assert seen[0]["seconds_left"] < 0  # no estimate at the first iteration
+    assert all(x["seconds_left"] < 0 or x["seconds_left"] < 60 for x in seen)
 
     def stop(info):
         raise KeyError("stop here")
