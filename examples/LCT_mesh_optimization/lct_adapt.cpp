@@ -489,13 +489,9 @@ static std::vector<Eigen::Matrix3d> build_surface_metric(const Options& o, const
     }
   }
   const std::string who = "lct_adapt";
-  if(o.error > 0) {
-    const in::Metric_bounds bounds(o.gradation > 1 ? base.gradation(o.gradation) : base, p, who);
-    bounds.apply<2, 3>(p, o.gradation > 1 ? in::simplex_edges<3>(t) : std::vector<std::array<int, 2>>(), F, M);
-  } else {
-    const in::Metric_bounds bounds(o.gradation > 1 ? base.gradation(o.gradation) : base, p, who);
-    M = in::scale_to_complexity_in_frames<2, 3, 3>(p, t, M, F, N, bounds, who);
-  }
+  const in::Metric_bounds bounds(o.gradation > 1 ? base.gradation(o.gradation) : base, p, who);
+  if(o.error > 0) bounds.apply<2, 3>(p, o.gradation > 1 ? in::simplex_edges<3>(t) : std::vector<std::array<int, 2>>(), F, M);
+  else M = in::scale_to_complexity_in_frames<2, 3, 3>(p, t, M, F, N, bounds, who);
   std::vector<Eigen::Matrix3d> R(p.size());
   for(std::size_t v = 0; v < p.size(); ++v) R[v] = F[v] * M[v] * F[v].transpose();
   return R;
