@@ -129,6 +129,16 @@ double integrate_sqrt_det(const Triangle_mesh_2& mesh, const MetricField& metric
   return I;
 }
 
+/// The samples of the estimate behind the maximum_number_of_vertices refusal: 64 per triangle
+/// of the mesh it is integrated on, at least 2000 and at most 20000. The refusal is a courtesy
+/// before the refinement starts; the bound itself is kept by the split pass, which stops at
+/// maximum_number_of_vertices whatever the estimate said. A fixed 20000 made the estimate, not
+/// the optimisation, the cost of small meshes (nine tenths of the 2D fuzz target's time).
+inline std::size_t vertex_bound_samples(std::size_t triangles)
+{
+  return std::min<std::size_t>(20000, std::max<std::size_t>(2000, 64 * triangles));
+}
+
 /// Estimated number of vertices of a unit mesh for `metric` over the mesh's domain:
 /// (number of unit equilateral triangles) / 2.
 template <typename MetricField>
@@ -139,14 +149,15 @@ double estimate_vertex_count(const Triangle_mesh_2& mesh, const MetricField& met
 }
 
 /// Estimated number of vertices of a unit mesh for `metric` over a polygonal domain (the metric
-/// integrated on the constrained triangulation of the loops' corners)
+/// integrated on the constrained triangulation of the loops' corners, with `samples` samples;
+/// 0: vertex_bound_samples())
 template <typename MetricField>
 double estimate_polygon_vertex_count(const std::vector<Polygon_loop_2>& loops, const MetricField& metric, double L,
                                      std::size_t samples = 200000)
 {
   Triangle_mesh_2 coarse; // the corners only: the domain, to integrate the metric over
   build_mesh_from_polygon(loops, Uniform_metric_field<2>(Eigen::Matrix2d::Identity() * 1e-12), L, coarse);
-  return estimate_vertex_count(coarse, metric, L, samples);
+  return estimate_vertex_count(coarse, metric, L, samples == 0 ? vertex_bound_samples(coarse.number_of_triangles()) : samples);
 }
 
 /// The paper's initial mesh of a polygonal domain: the boundary split to metric length about L
@@ -164,7 +175,7 @@ void build_initial_polygon_mesh(const std::vector<Polygon_loop_2>& loops, const 
     return;
   }
   if(target_vertices == 0) {
-    check_vertex_estimate(estimate_polygon_vertex_count(loops, metric, L, 20000), max_vertices);
+    check_vertex_estimate(estimate_polygon_vertex_count(loops, metric, L, 0), max_vertices);
     build_mesh_from_polygon(loops, metric, L, mesh);
     return;
   }
@@ -183,7 +194,9 @@ Mesh_optimization_return_code run_optimizer(Triangle_mesh_2& mesh, const MetricF
   check_vertex_target(target_vertices, o.max_vertices);
   // refused before the refinement allocates anything: the metric's own vertex count
   if(target_vertices == 0 && o.refine && o.max_vertices > 0)
-    check_vertex_estimate(estimate_vertex_count(mesh, metric, o.target_edge_length, 20000), o.max_vertices);
+    check_vertex_estimate(estimate_vertex_count(mesh, metric, o.target_edge_length,
+                                                vertex_bound_samples(mesh.number_of_triangles())),
+                          o.max_vertices);
   if(target_vertices == 0) {
     Optimizer_2<MetricField> opt(mesh, metric, o);
     const Mesh_optimization_return_code rc = opt.run();

@@ -12,3 +12,5 @@ target_compile_options(lct_fuzz PRIVATE -fsanitize=fuzzer,address,undefined -fno
                                         -fno-omit-frame-pointer -O2 -g1
                                         -fsanitize-coverage-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/coverage_ignorelist.txt)
 target_link_options(lct_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+# an edit of the ignorelist rebuilds the target (the compiler reads it, CMake does not know)
+set_source_files_properties(lct_fuzz.cpp PROPERTIES OBJECT_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/coverage_ignorelist.txt)

@@ -136,8 +136,13 @@ void fuzz_surface_file(const uint8_t* data, size_t size, const char* ext)
 // ---------------------------------------------------------------------------- hostile metrics
 // M(x) = R diag(s 10^e_0(x), ..., s 10^e_{d-1}(x)) R^T with exponents affine in x: a base
 // anisotropy up to 10^6 and gradients up to 40 decades per unit length (10^8 across an element
-// of the meshes below); the scale s aims the mesh at a few dozen vertices, so that every input
-// runs in milliseconds.
+// of the meshes below); the scale s aims the mesh at a few dozen vertices, so that most inputs
+// run in milliseconds. The optimisers get a time limit of 0.5 s (Fuzz_time_limit): the metrics
+// that refine far beyond the aim run to it, and with 2 s these few inputs took most of the
+// fuzzing time; the limit's own path (the loop stopped, the post-passes in the rest) is one that
+// the targets are there to exercise.
+constexpr double Fuzz_time_limit = 0.5; // seconds, per optimiser call
+
 template <int D>
 struct Hostile_metric
 {
@@ -241,7 +246,7 @@ int fuzz_optimize_2(FuzzedDataProvider& fdp)
   // the sequential or the parallel schedule (number_of_threads 2: block sweeps, flip rounds),
   // read last so that the older corpus inputs keep their meaning
   const int threads = fdp.ConsumeBool() ? 2 : 1;
-  const auto np = CGAL::LCT::parameters::maximum_running_time(2.).number_of_iterations(4).number_of_threads(threads);
+  const auto np = CGAL::LCT::parameters::maximum_running_time(Fuzz_time_limit).number_of_iterations(4).number_of_threads(threads);
   std::vector<Eigen::Vector2d> out_p;
   std::vector<std::array<int, 3>> out_t;
   try {
@@ -305,7 +310,7 @@ int fuzz_optimize_3(FuzzedDataProvider& fdp)
   const auto metric = CGAL::LCT::make_functor_metric_field<3>(h);
   try {
     CGAL::LCT::optimize_tetrahedral_mesh(mesh, metric,
-                                         CGAL::LCT::parameters::maximum_running_time(2.).number_of_iterations(4));
+                                         CGAL::LCT::parameters::maximum_running_time(Fuzz_time_limit).number_of_iterations(4));
   } catch(const CGAL::LCT::Invalid_input_error&) { return 0; }
   for(const auto& t : mesh.tetrahedra) {
     const Eigen::Vector3d a = mesh.points[t[1]] - mesh.points[t[0]], b = mesh.points[t[2]] - mesh.points[t[0]],
