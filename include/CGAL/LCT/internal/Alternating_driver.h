@@ -175,6 +175,7 @@ public:
     bool refine = m_opt.refine;
     int quiet_iterations = 0, late_rescans = 0;
     std::vector<std::size_t> counts;
+    std::vector<std::size_t> state, last_state; // see repeats_itself()
     for(int it = 1; it <= max_outer; ++it) {
       std::size_t ns = 0, nc = 0;
       if(refine) {
@@ -193,6 +194,7 @@ public:
       ++m_stats.outer_iterations;
       report(it, ns, nc, flips0, moves0, conv, refine);
       if(time_is_up()) { rc = TIME_LIMIT_REACHED; break; }
+      if(refine && repeats_itself(ns, nc, m_stats.accepted_moves - moves0, state, last_state)) refine = false;
       const bool still = conv < m_opt.convergence || frozen;
       // the relaxation may have moved simplices beyond the geometric tolerance after this
       // iteration's error scan: a settled run scans once more, and goes on if that splits (the
@@ -242,6 +244,20 @@ public:
       const auto lo_hi = std::minmax_element(counts.end() - 10, counts.end());
       if(double(*lo_hi.second - *lo_hi.first) <= 2. + double(d.number_of_vertices()) / 200.) refine = false;
     }
+  }
+
+  /// A split/collapse cycle of period one: this iteration's splits and collapses undid each
+  /// other (the vertex and cell counts and both counts are those of the iteration before) and
+  /// the relaxation moved no vertex, in this iteration and the one before. Every further
+  /// iteration would give the same mesh again (Fig. 16 repeated one state for five iterations
+  /// until the band rule of regularise() stopped it), so the regularisation stops here.
+  bool repeats_itself(std::size_t ns, std::size_t nc, std::size_t moves, std::vector<std::size_t>& state,
+                      std::vector<std::size_t>& last_state) const
+  {
+    state = {derived().number_of_vertices(), derived().number_of_cells(), ns, nc, moves};
+    const bool same = moves == 0 && ns == nc && state == last_state;
+    state.swap(last_state);
+    return same;
   }
 
   /// Memory order (issue 15): the splits append vertices in the split pass's order (longest
