@@ -571,6 +571,33 @@ TEST(Optimizer2_Mesh, RandomOperationsKeepHoledDomainConsistent)
   }
 }
 
+TEST(Optimizer2_Mesh, LongBoundaryIsInsertedSpatiallySorted)
+{
+  // 9600 boundary points (perimeter 16 at metric length 1/600), above
+  // defaults::ordered_boundary_insertion: the range insertion (spatially sorted), found by the
+  // fuzz target optimize_2, where the ordered insertion of a long side took minutes
+  const Loops loops = {{P2(0, 0), P2(3, 0), P2(3, 3), P2(0, 3)}, {P2(1, 1), P2(1, 2), P2(2, 2), P2(2, 1)}};
+  Triangle_mesh_2 m;
+  build_mesh_from_polygon(loops, Uniform_metric_field<2>(M2::Identity() * 360000.), 1., m);
+  ASSERT_GT(9600u, defaults::ordered_boundary_insertion);
+  ASSERT_EQ(m.number_of_vertices(), 9600u); // the boundary points, nothing else
+  ASSERT_TRUE(mesh_is_consistent(m, 0));
+  EXPECT_EQ(m.segments.size(), 8u);
+  // numbered in boundary order, as the ordered insertion numbers them: vertex 0 is the first
+  // corner, and consecutive vertices of a loop are 1/600 apart
+  EXPECT_EQ(m.point[0], P2(0, 0));
+  EXPECT_EQ(m.point[7200], P2(1, 1));
+  for(int g = 0; g + 1 < 9600; ++g)
+    if(g != 7199) ASSERT_NEAR((m.point[g + 1] - m.point[g]).norm(), 1. / 600., 1e-9) << g;
+  for(int t = 0; t < int(m.v.size()); ++t) {
+    if(!m.alive[t]) continue;
+    const P2 a = m.point[m.v[t][0]], b = m.point[m.v[t][1]], c = m.point[m.v[t][2]];
+    EXPECT_GT((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x(), 0.);
+    const P2 ctr = (a + b + c) / 3.;
+    EXPECT_FALSE(ctr[0] > 1 && ctr[0] < 2 && ctr[1] > 1 && ctr[1] < 2) << "triangle in the hole";
+  }
+}
+
 TEST(Optimizer2_Mesh, CollapseLinkCondition)
 {
   const Grid g = make_grid(2, 0., 3);

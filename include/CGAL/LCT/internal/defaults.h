@@ -40,6 +40,10 @@ constexpr std::size_t maximum_number_of_vertices = 20000000; // (volumes: volume
 constexpr int number_of_threads = 1;              // 1: sequential; >= 2 (0: every hardware thread): the parallel schedule
 constexpr int parallel_block_size = 1024;         // vertex slots per block of the parallel sweep (internal)
 constexpr double post_pass_share = 0.1;            // of time_limit, kept for the worst-element pass (volumes below)
+// 2D start meshes (internal): boundaries of up to this many points are inserted into the
+// constrained Delaunay triangulation in their order along the loops, longer ones spatially
+// sorted (build_mesh_from_polygon)
+constexpr std::size_t ordered_boundary_insertion = 8192;
 
 // ---- surfaces
 constexpr double surface_geometric_tolerance = 1e-4; // relative to the bounding-box diagonal
