@@ -22,6 +22,13 @@ Entry points
     ``CGAL::LCT::optimize_tetrahedral_mesh``.
 ``quality_2d``, ``quality_volume``, ``evaluate_metric``, ``box_surface``, ``metric_domain``
     The quality reports, metric evaluation, the box surface and the named metrics' domains.
+``recover_hessians``, ``hessian_metrics``, ``intersect_metrics``, ``bound_metrics``, ``grade_metrics``,
+``metric_complexity``, ``scale_metrics_to_complexity``, ``transfer_field``, ``transfer_metrics``
+    Metrics from a solution (``CGAL/LCT/Hessian_recovery.h``, ``CGAL/LCT/Metric_operations.h``): the
+    Hessians of a P1 field, the metric for a complexity or an error, metric intersection, bounds,
+    gradation and complexity, and the transfer of fields and metrics to other points, for an adaptive
+    loop (the metric then goes to a mesher as per-vertex tensors on the mesh). Arrays in and out,
+    2D or 3D read from the shapes.
 ``to_meshio``, ``from_meshio``, ``read``, ``write``
     Conversion to and from ``meshio.Mesh`` (every format meshio writes: Gmsh .msh, VTU, XDMF, Medit...).
 
@@ -85,6 +92,8 @@ cgal_version = _lct.cgal_version
 __all__ = [
     "mesh_2d", "optimize_2d", "remesh_surface", "mesh_volume", "optimize_volume",
     "quality_2d", "quality_volume", "evaluate_metric", "metric_domain", "box_surface",
+    "recover_hessians", "hessian_metrics", "intersect_metrics", "bound_metrics", "grade_metrics",
+    "metric_complexity", "scale_metrics_to_complexity", "transfer_field", "transfer_metrics",
     "to_meshio", "from_meshio", "read", "write",
     "MeshResult", "BackgroundMetric", "InvalidInputError", "FileFormatError",
     "OPTIONS_2D", "OPTIONS_SURFACE", "OPTIONS_VOLUME",
@@ -707,6 +716,247 @@ def evaluate_metric(metric, points, *, metric_scale=1.0):
     if spec[0] == "callable":
         return scale * _Sampler(spec[1], d)(P)
     return (_lct.evaluate_metric_2 if d == 2 else _lct.evaluate_metric_3)(spec, scale, P)
+
+
+# ---------------------------------------------------------------------------------------------
+# metrics from a solution (CGAL/LCT/Hessian_recovery.h, CGAL/LCT/Metric_operations.h): the
+# dimension is read from the shapes, 2D (points (n, 2), triangles), 3D (points (n, 3),
+# tetrahedra) and, for the Hessians and their metrics, triangle surfaces (points (n, 3), triangles)
+
+
+def _simplex_array(a, name):
+    """an (m, k) array of vertex indices, k read from the array"""
+    if a is None:
+        raise InvalidInputError(f"{name}: missing")
+    try:
+        arr = np.asarray(a)
+    except (TypeError, ValueError) as e:
+        raise InvalidInputError(f"{name}: not an array of indices ({e})") from None
+    if arr.ndim != 2:
+        raise InvalidInputError(f"{name}: expected an (m, 3) or (m, 4) array of vertex indices, got shape {arr.shape}")
+    return _index_array(arr, name, arr.shape[1])
+
+
+def _mesh(func, points, simplices, surface=False):
+    """(points, simplices, kind): kind 2, 3 or "surface" (only where `surface`), from the shapes"""
+    P = _float_array(points, "points")
+    S = _simplex_array(simplices, "simplices")
+    if P.ndim == 2:
+        if P.shape[1] == 2 and S.shape[1] == 3:
+            return P, S, 2
+        if P.shape[1] == 3 and S.shape[1] == 4:
+            return P, S, 3
+        if P.shape[1] == 3 and S.shape[1] == 3 and surface:
+            return P, S, "surface"
+    expected = "points (n, 2) with triangles (m, 3), or points (n, 3) with tetrahedra (m, 4)"
+    if surface:
+        expected += " or with surface triangles (m, 3)"
+    elif P.ndim == 2 and P.shape[1] == 3 and S.shape[1] == 3:
+        expected += f" ({func} has no triangle-surface form)"
+    raise InvalidInputError(f"{func}: points of shape {P.shape} and simplices of shape {S.shape} do not match: "
+                            f"expected {expected}")
+
+
+def _value_array(a, name):
+    arr = _float_array(a, name)
+    if arr.ndim != 1:
+        raise InvalidInputError(f"{name}: expected an (n,) array, got shape {arr.shape}")
+    return arr
+
+
+def _metric_stack(a, name):
+    """(tensors (n, d, d), given as a single (d, d) tensor), d = 2 or 3"""
+    arr = _float_array(a, name)
+    single = arr.ndim == 2
+    T = arr[None] if single else arr
+    if T.ndim != 3 or T.shape[1] != T.shape[2] or T.shape[1] not in (2, 3):
+        raise InvalidInputError(f"{name}: expected a (d, d) tensor or an (n, d, d) array, d = 2 or 3, "
+                                f"got shape {arr.shape}")
+    return np.ascontiguousarray(T), single
+
+
+def _number(func, key, value, allow_none=True):
+    """a float, or None where allowed (not given); TypeError otherwise"""
+    if value is None and allow_none:
+        return None
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{func}(): {key} must be a number{' or None' if allow_none else ''}, got {value!r}")
+    return float(value)
+
+
+def _bounds(func, hmin, hmax, max_anisotropy, gradation):
+    """the size bounds and the gradation, None where not given (the C++ defaults then apply)"""
+    return {"hmin": _number(func, "hmin", hmin), "hmax": _number(func, "hmax", hmax),
+            "max_anisotropy": _number(func, "max_anisotropy", max_anisotropy),
+            "gradation": _number(func, "gradation", gradation)}
+
+
+def _pick(kind, two, three, surface=None):
+    return {2: two, 3: three, "surface": surface}[kind]
+
+
+def recover_hessians(points, simplices, values):
+    """The Hessian of a P1 field at every vertex (``CGAL::LCT::recover_hessians<d>``): least-squares
+    cubic fits on vertex patches, exact on quadratics, second order on smooth fields.
+
+    ``points`` (n, 2) with triangles (m, 3), or (n, 3) with tetrahedra (m, 4); ``values`` (n,), one per
+    vertex. Returns (n, d, d) symmetric tensors (0 at vertices in no simplex). On a triangle surface
+    (points (n, 3) with triangles (m, 3)): ``CGAL::LCT::recover_surface_hessians``, the (n, 3, 3)
+    tangential Hessians, zero along the vertex normals.
+
+    Raises ``ValueError`` on mismatched shapes, an empty mesh, an index out of range, a NaN or
+    infinite point or value, or a vertex patch too degenerate to determine a quadratic.
+    """
+    P, S, kind = _mesh("recover_hessians", points, simplices, surface=True)
+    u = _value_array(values, "values")
+    return _pick(kind, _lct.recover_hessians_2, _lct.recover_hessians_3, _lct.recover_surface_hessians)(P, S, u)
+
+
+def hessian_metrics(points, simplices, hessians, *, complexity=None, error=None, norm=2, hmin=None, hmax=None,
+                    max_anisotropy=None, gradation=None):
+    """The metric (n, d, d) at the vertices from recovered Hessians (``CGAL::LCT::hessian_metrics<d>``;
+    on a triangle surface ``surface_hessian_metrics``, tensors zero along the normals).
+
+    ``complexity=N`` (``target_complexity``): the L^p-optimal metric ``s det|H|^(-1/(2p+d)) |H|``, ``s`` such
+    that :func:`metric_complexity` of the final metric is ``N`` (within 0.1%); or ``error=eps``
+    (``interpolation_error``): the L^inf metric ``(c_d / eps) |H|`` (c_2 = 2/9, c_3 = 9/32). Exactly one of
+    the two. ``norm`` (``norm_exponent``, 2): p. ``hmin`` / ``hmax`` (``minimum_size`` / ``maximum_size``,
+    default none / the bounding-box diagonal), ``max_anisotropy`` (``maximum_anisotropy``, none),
+    ``gradation`` (the ratio of :func:`grade_metrics`, none): applied before the complexity is matched;
+    None means not given (the C++ default).
+
+    Raises ``ValueError`` on mismatched shapes, a NaN Hessian, an index out of range, both or neither
+    of ``complexity`` and ``error``, bad bounds, or a complexity the bounds cannot reach.
+    """
+    func = "hessian_metrics"
+    P, S, kind = _mesh(func, points, simplices, surface=True)
+    H = _tensor_array(hessians, "hessians", 3 if kind == "surface" else kind)
+    opts = _bounds(func, hmin, hmax, max_anisotropy, gradation)
+    opts.update(complexity=_number(func, "complexity", complexity), error=_number(func, "error", error),
+                norm=_number(func, "norm", norm, allow_none=False))
+    if (opts["complexity"] is None) == (opts["error"] is None):
+        which = "both given" if opts["complexity"] is not None else "neither given"
+        raise InvalidInputError(f"{func}: give exactly one of complexity and error ({which})")
+    return _pick(kind, _lct.hessian_metrics_2, _lct.hessian_metrics_3, _lct.surface_hessian_metrics)(P, S, H, opts)
+
+
+def intersect_metrics(M1, M2):
+    """The intersection of metrics, element-wise (``CGAL::LCT::intersect_metrics<d>``, simultaneous
+    reduction): its unit ball lies inside both unit balls, and it is the larger metric when one
+    contains the other.
+
+    ``M1``, ``M2``: (n, d, d) arrays, or (d, d) tensors (a single one is paired with every tensor of the
+    other). Returns (n, d, d), or (d, d) for two single tensors. Raises ``ValueError`` on mismatched
+    shapes or a tensor that is not symmetric positive definite (or not finite).
+    """
+    A, sa = _metric_stack(M1, "M1")
+    B, sb = _metric_stack(M2, "M2")
+    if A.shape[1] != B.shape[1]:
+        raise InvalidInputError(f"intersect_metrics: M1 has {A.shape[1:]} tensors and M2 {B.shape[1:]} ones")
+    if sa and not sb:
+        A = np.ascontiguousarray(np.broadcast_to(A, B.shape))
+    elif sb and not sa:
+        B = np.ascontiguousarray(np.broadcast_to(B, A.shape))
+    elif A.shape[0] != B.shape[0]:
+        raise InvalidInputError(f"intersect_metrics: {A.shape[0]} metrics in M1 and {B.shape[0]} in M2")
+    R = (_lct.intersect_metrics_2 if A.shape[1] == 2 else _lct.intersect_metrics_3)(A, B)
+    return R[0] if sa and sb else R
+
+
+def bound_metrics(M, *, hmin=0.0, hmax=math.inf, max_anisotropy=math.inf):
+    """Metrics with bounded sizes, element-wise (``CGAL::LCT::bound_metric<d>``): the sizes
+    ``1/sqrt(lambda)`` along the eigenvectors clamped to [``hmin``, ``hmax``], then the largest-to-smallest
+    size ratio to ``max_anisotropy`` (the smallest eigenvalues grown). ``hmin`` 0, ``hmax`` or
+    ``max_anisotropy`` infinite: no bound.
+
+    ``M``: (n, d, d) or (d, d); returns the same shape. Raises ``ValueError`` on a bad shape, bounds
+    not satisfying 0 <= hmin <= hmax (hmin finite, hmax > 0), ``max_anisotropy`` < 1, or a tensor that is
+    not symmetric positive definite.
+    """
+    T, single = _metric_stack(M, "M")
+    func = "bound_metrics"
+    args = (_number(func, "hmin", hmin, False), _number(func, "hmax", hmax, False),
+            _number(func, "max_anisotropy", max_anisotropy, False))
+    R = (_lct.bound_metrics_2 if T.shape[1] == 2 else _lct.bound_metrics_3)(T, *args)
+    return R[0] if single else R
+
+
+def grade_metrics(points, simplices, metrics, ratio):
+    """Gradation of a metric at the vertices of a mesh, in metric space (``CGAL::LCT::grade_metrics``,
+    Alauzet 2010; ``ratio`` is MMG's ``-hgrad``, > 1): along every edge pq the metric of p spans to q as
+    ``M_p / (1 + l_Mp(pq) ln ratio)^2`` and ``M_q`` is intersected with it, in sweeps until nothing
+    changes. The metric only grows (it only refines) and keeps its anisotropy; afterwards the size at q
+    is at most ``1 + l ln(ratio)`` times that at p.
+
+    ``points`` (n, 2) with triangles (m, 3) or (n, 3) with tetrahedra (m, 4), ``metrics`` (n, d, d) SPD.
+    Returns ``(graded metrics (n, d, d), number of sweeps)``; the input is not modified. Raises
+    ``ValueError`` on mismatched shapes, an index out of range, a non-SPD metric, or ``ratio`` <= 1.
+    """
+    P, S, d = _mesh("grade_metrics", points, simplices)
+    M = _tensor_array(metrics, "metrics", d)
+    r = _number("grade_metrics", "ratio", ratio, allow_none=False)
+    G, sweeps = (_lct.grade_metrics_2 if d == 2 else _lct.grade_metrics_3)(P, S, M, r)
+    return G, int(sweeps)
+
+
+def metric_complexity(points, simplices, metrics):
+    """The complexity ``integral of sqrt(det M)`` of a metric given at the vertices
+    (``CGAL::LCT::metric_complexity<d>``, ``sqrt(det M)`` linear on each simplex). A mesh with unit edges in
+    M has about 1.15 times as many vertices in 2D, 1.6 times in 3D.
+
+    ``points`` (n, 2) with triangles (m, 3) or (n, 3) with tetrahedra (m, 4), ``metrics`` (n, d, d) SPD.
+    Returns a float. Raises ``ValueError`` on mismatched shapes, an index out of range, a non-SPD metric.
+    """
+    P, S, d = _mesh("metric_complexity", points, simplices)
+    M = _tensor_array(metrics, "metrics", d)
+    return float((_lct.metric_complexity_2 if d == 2 else _lct.metric_complexity_3)(P, S, M))
+
+
+def scale_metrics_to_complexity(points, simplices, metrics, complexity, *, hmin=None, hmax=None, max_anisotropy=None,
+                                gradation=None):
+    """``s M`` bounded (and graded), ``s`` such that its :func:`metric_complexity` is ``complexity`` within
+    0.1% (``CGAL::LCT::scale_metrics_to_complexity<d>``), for instance after :func:`intersect_metrics` of
+    the metrics of several fields. Options as :func:`hessian_metrics` (None: not given).
+
+    ``points`` (n, 2) with triangles (m, 3) or (n, 3) with tetrahedra (m, 4), ``metrics`` (n, d, d) SPD;
+    returns (n, d, d). Raises ``ValueError`` on mismatched shapes, an index out of range, a non-SPD
+    metric, bad bounds, or a complexity the bounds cannot reach.
+    """
+    func = "scale_metrics_to_complexity"
+    P, S, d = _mesh(func, points, simplices)
+    M = _tensor_array(metrics, "metrics", d)
+    N = _number(func, "complexity", complexity, allow_none=False)
+    opts = _bounds(func, hmin, hmax, max_anisotropy, gradation)
+    return (_lct.scale_metrics_to_complexity_2 if d == 2 else _lct.scale_metrics_to_complexity_3)(P, S, M, N, opts)
+
+
+def transfer_field(points, simplices, values, targets):
+    """A P1 field carried to other points (``CGAL::LCT::transfer_field<d>``): linear interpolation in the
+    simplex containing each target, the value at the closest point of the mesh for a target outside.
+
+    ``points`` (n, 2) with triangles (m, 3) or (n, 3) with tetrahedra (m, 4), ``values`` (n,), ``targets``
+    (k, d). Returns (k,). Raises ``ValueError`` on mismatched shapes, an index out of range, a degenerate
+    simplex, or a NaN point, value or target.
+    """
+    P, S, d = _mesh("transfer_field", points, simplices)
+    u = _value_array(values, "values")
+    Q = _float_array(targets, "targets", d)
+    return (_lct.transfer_field_2 if d == 2 else _lct.transfer_field_3)(P, S, u, Q)
+
+
+def transfer_metrics(points, simplices, metrics, targets):
+    """A metric carried to other points (``CGAL::LCT::transfer_metrics<d>``): log-Euclidean interpolation
+    with the barycentric coordinates, the closest point of the mesh for a target outside; for the next
+    step of an adaptive loop.
+
+    ``points`` (n, 2) with triangles (m, 3) or (n, 3) with tetrahedra (m, 4), ``metrics`` (n, d, d) SPD,
+    ``targets`` (k, d). Returns (k, d, d). Raises ``ValueError`` on mismatched shapes, an index out of
+    range, a degenerate simplex, a non-SPD metric or a NaN target.
+    """
+    P, S, d = _mesh("transfer_metrics", points, simplices)
+    M = _tensor_array(metrics, "metrics", d)
+    Q = _float_array(targets, "targets", d)
+    return (_lct.transfer_metrics_2 if d == 2 else _lct.transfer_metrics_3)(P, S, M, Q)
 
 
 # ---------------------------------------------------------------------------------------------

@@ -12,6 +12,11 @@
 //   ("tensor", (d,d) array)                          CGAL::LCT::Uniform_metric_field<d>
 //   ("background", points, simplices, tensors)       CGAL::LCT::Interpolated_metric_field<d>
 // all times `metric_scale` (a named metric: its own scale argument), as the command-line tools do.
+//
+// Metrics from a solution (Hessian_recovery.h, Metric_operations.h): recover_hessians_2/3,
+// recover_surface_hessians, hessian_metrics_2/3, surface_hessian_metrics, intersect_metrics_2/3,
+// bound_metrics_2/3, grade_metrics_2/3, metric_complexity_2/3, scale_metrics_to_complexity_2/3,
+// transfer_field_2/3, transfer_metrics_2/3; lct/__init__.py picks the dimension from the shapes.
 // Every form goes through the tools' type-erased CGAL::LCT::paper::Any_metric_field_2/3, so the
 // results are those of lct_mesh_2 / lct_mesh_3 on the same input.
 
@@ -25,7 +30,9 @@
 #include <CGAL/Polygon_mesh_processing/anisotropic_remeshing.h>
 #include <CGAL/LCT/Curvature_metric_field_3.h>
 #include <CGAL/LCT/Exceptions.h>
+#include <CGAL/LCT/Hessian_recovery.h>
 #include <CGAL/LCT/Interpolated_metric_field.h>
+#include <CGAL/LCT/Metric_operations.h>
 #include <CGAL/LCT/Paper_metric_fields_2.h>
 #include <CGAL/LCT/Paper_metric_fields_3.h>
 #include <CGAL/LCT/Quality_report_2.h>
@@ -44,6 +51,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -829,6 +837,305 @@ py::tuple box_surface(const py::handle& lo_in, const py::handle& hi_in, int n)
   return py::make_tuple(points_out<3>(p), indices_out<3>(f));
 }
 
+// ---- metrics from a solution (CGAL/LCT/Hessian_recovery.h, CGAL/LCT/Metric_operations.h) ----
+
+template <int D>
+using Mat_d = Eigen::Matrix<double, D, D>;
+
+/// an (n,) array of numbers (their finiteness is checked by the C++ entry points)
+std::vector<double> to_values(const py::handle& h, const std::string& name)
+{
+  const Darray a = as_darray(h, name);
+  if(a.ndim() != 1) throw Invalid_input_error(name + ": expected an (n,) array, got shape " + shape_of(a));
+  const auto r = a.unchecked<1>();
+  std::vector<double> v(std::size_t(a.shape(0)));
+  for(py::ssize_t i = 0; i < a.shape(0); ++i) v[std::size_t(i)] = r(i);
+  return v;
+}
+
+/// a non-empty mesh, its indices in range and its vertices finite: checked here for the C++
+/// functions that index the arrays without checking them (grade_metrics, metric_complexity,
+/// surface_hessian_metrics's tangent frames) or use the vertices' bounding box (the default
+/// maximum_size), with the messages of CGAL::LCT::internal::check_simplices / check_p1_field
+template <int DP, int K>
+void check_mesh(const std::vector<Eigen::Matrix<double, DP, 1>>& p, const std::vector<std::array<int, K>>& s,
+                const std::string& who)
+{
+  CGAL::LCT::internal::check_simplices<K>(p.size(), s, who);
+  for(std::size_t i = 0; i < p.size(); ++i)
+    if(!p[i].allFinite()) throw Invalid_input_error(who + ": vertex " + std::to_string(i) + " is not finite");
+}
+
+/// no simplex of zero volume (the point location of the transfers needs them all proper)
+template <int D>
+void check_not_degenerate(const std::vector<Eigen::Matrix<double, D, 1>>& p, const std::vector<std::array<int, D + 1>>& s,
+                          const std::string& who)
+{
+  for(std::size_t t = 0; t < s.size(); ++t) {
+    CGAL::LCT::internal::Simplex_points<D> P;
+    for(int k = 0; k <= D; ++k) P[k] = p[s[t][k]];
+    if(CGAL::LCT::internal::signed_volume<D>(P) == 0.)
+      throw Invalid_input_error(who + ": simplex " + std::to_string(t) + " is degenerate");
+  }
+}
+
+/// finite points to evaluate at (the point location casts their cell coordinates to int)
+template <int D>
+void check_targets(const std::vector<Eigen::Matrix<double, D, 1>>& q, const std::string& who)
+{
+  for(std::size_t i = 0; i < q.size(); ++i)
+    if(!q[i].allFinite()) throw Invalid_input_error(who + ": target " + std::to_string(i) + " is not finite");
+}
+
+/// every tensor is SPD (CGAL::LCT::internal::is_spd); the i-th one is named `before + i + after`
+template <int D>
+void check_spd_each(const std::vector<Mat_d<D>>& M, const std::string& who, const std::string& before,
+                    const std::string& after = "")
+{
+  for(std::size_t i = 0; i < M.size(); ++i)
+    if(!CGAL::LCT::internal::is_spd<D>(M[i]))
+      throw Invalid_input_error(who + ": " + before + std::to_string(i) + after +
+                                (M[i].allFinite() ? " is not symmetric positive definite" : " is not finite"));
+}
+
+/// one SPD metric per vertex
+template <int D>
+void check_vertex_metrics(const std::vector<Mat_d<D>>& M, std::size_t n, const std::string& who)
+{
+  if(M.size() != n)
+    throw Invalid_input_error(who + ": " + std::to_string(M.size()) + " metrics for " + std::to_string(n) + " vertices");
+  check_spd_each<D>(M, who, "the metric of vertex ");
+}
+
+template <int D>
+py::array_t<double> recover_hessians_d(const py::handle& points, const py::handle& simplices, const py::handle& values)
+{
+  const auto p = to_points<D>(points, "points");
+  const auto s = to_indices<D + 1>(simplices, "simplices");
+  const auto u = to_values(values, "values");
+  std::vector<Mat_d<D>> H;
+  {
+    py::gil_scoped_release nogil;
+    H = CGAL::LCT::recover_hessians<D>(p, s, u);
+  }
+  return tensors_out<D>(H);
+}
+
+py::array_t<double> recover_surface_hessians(const py::handle& points, const py::handle& triangles, const py::handle& values)
+{
+  const auto p = to_points<3>(points, "points");
+  const auto t = to_indices<3>(triangles, "simplices");
+  const auto u = to_values(values, "values");
+  std::vector<Eigen::Matrix3d> H;
+  {
+    py::gil_scoped_release nogil;
+    H = CGAL::LCT::recover_surface_hessians(p, t, u);
+  }
+  return tensors_out<3>(H);
+}
+
+/// the options of hessian_metrics and scale_metrics_to_complexity, from the Python keywords:
+/// a number, or None (not given)
+struct Metric_options
+{
+  std::optional<double> complexity, error, norm, hmin, hmax, anisotropy, gradation;
+  explicit Metric_options(const py::dict& o)
+    : complexity(get(o, "complexity")), error(get(o, "error")), norm(get(o, "norm")), hmin(get(o, "hmin")),
+      hmax(get(o, "hmax")), anisotropy(get(o, "max_anisotropy")), gradation(get(o, "gradation"))
+  {}
+  static std::optional<double> get(const py::dict& o, const char* key)
+  {
+    if(!o.contains(key) || o[key].is_none()) return std::nullopt;
+    return o[key].cast<double>();
+  }
+};
+
+/// f(np .minimum_size .maximum_size .maximum_anisotropy .gradation), each of the four only when it
+/// is given: the C++ side tells a given parameter from a default one (no gradation by default,
+/// maximum_size defaults to the bounding-box diagonal). One instantiation per subset (16).
+template <typename R, int I = 0, typename NP, typename F>
+R with_bounds(const Metric_options& o, const NP& np, const F& f)
+{
+  if constexpr(I == 0)
+    return o.hmin ? with_bounds<R, 1>(o, np.minimum_size(*o.hmin), f) : with_bounds<R, 1>(o, np, f);
+  else if constexpr(I == 1)
+    return o.hmax ? with_bounds<R, 2>(o, np.maximum_size(*o.hmax), f) : with_bounds<R, 2>(o, np, f);
+  else if constexpr(I == 2)
+    return o.anisotropy ? with_bounds<R, 3>(o, np.maximum_anisotropy(*o.anisotropy), f) : with_bounds<R, 3>(o, np, f);
+  else if constexpr(I == 3)
+    return o.gradation ? with_bounds<R, 4>(o, np.gradation(*o.gradation), f) : with_bounds<R, 4>(o, np, f);
+  else
+    return f(np);
+}
+
+/// f(np) with the named parameters of hessian_metrics(): norm_exponent, exactly one of
+/// target_complexity and interpolation_error, then the bounds that are given
+template <typename R, typename F>
+R with_hessian_options(const Metric_options& o, const std::string& who, const F& f)
+{
+  if(o.complexity.has_value() == o.error.has_value())
+    throw Invalid_input_error(who + ": give exactly one of complexity (target_complexity) and error (interpolation_error)");
+  const auto np = lctp::norm_exponent(o.norm ? *o.norm : 2.);
+  if(o.complexity) return with_bounds<R>(o, np.target_complexity(*o.complexity), f);
+  return with_bounds<R>(o, np.interpolation_error(*o.error), f);
+}
+
+template <int D>
+py::array_t<double> hessian_metrics_d(const py::handle& points, const py::handle& simplices, const py::handle& hessians,
+                                      const py::dict& options)
+{
+  const auto p = to_points<D>(points, "points");
+  const auto s = to_indices<D + 1>(simplices, "simplices");
+  const auto H = to_tensors<D>(hessians, "hessians");
+  const Metric_options o(options);
+  check_mesh<D, D + 1>(p, s, "hessian_metrics");
+  std::vector<Mat_d<D>> M;
+  {
+    py::gil_scoped_release nogil;
+    M = with_hessian_options<std::vector<Mat_d<D>>>(
+      o, "hessian_metrics", [&](const auto& np) { return CGAL::LCT::hessian_metrics<D>(p, s, H, np); });
+  }
+  return tensors_out<D>(M);
+}
+
+py::array_t<double> surface_hessian_metrics(const py::handle& points, const py::handle& triangles, const py::handle& hessians,
+                                            const py::dict& options)
+{
+  const auto p = to_points<3>(points, "points");
+  const auto t = to_indices<3>(triangles, "simplices");
+  const auto H = to_tensors<3>(hessians, "hessians");
+  const Metric_options o(options);
+  check_mesh<3, 3>(p, t, "surface_hessian_metrics"); // before the C++ code's tangent frames index the points
+  std::vector<Eigen::Matrix3d> M;
+  {
+    py::gil_scoped_release nogil;
+    M = with_hessian_options<std::vector<Eigen::Matrix3d>>(
+      o, "surface_hessian_metrics", [&](const auto& np) { return CGAL::LCT::surface_hessian_metrics(p, t, H, np); });
+  }
+  return tensors_out<3>(M);
+}
+
+template <int D>
+py::array_t<double> intersect_metrics_d(const py::handle& m1, const py::handle& m2)
+{
+  const std::string who = "intersect_metrics";
+  const auto A = to_tensors<D>(m1, "M1"), B = to_tensors<D>(m2, "M2");
+  if(A.size() != B.size())
+    throw Invalid_input_error(who + ": " + std::to_string(A.size()) + " metrics in M1 and " + std::to_string(B.size()) +
+                              " in M2");
+  check_spd_each<D>(A, who, "M1[", "]");
+  check_spd_each<D>(B, who, "M2[", "]");
+  std::vector<Mat_d<D>> R(A.size());
+  for(std::size_t i = 0; i < A.size(); ++i) R[i] = CGAL::LCT::intersect_metrics<D>(A[i], B[i]);
+  return tensors_out<D>(R);
+}
+
+template <int D>
+py::array_t<double> bound_metrics_d(const py::handle& metrics, double hmin, double hmax, double max_anisotropy)
+{
+  const std::string who = "bound_metrics";
+  const auto M = to_tensors<D>(metrics, "M");
+  if(!(hmin >= 0) || !std::isfinite(hmin) || !(hmax > 0) || !(hmin <= hmax))
+    throw Invalid_input_error(who + ": the size bounds must satisfy 0 <= hmin <= hmax, hmin finite and hmax > 0");
+  if(!(max_anisotropy >= 1)) throw Invalid_input_error(who + ": max_anisotropy must be at least 1");
+  check_spd_each<D>(M, who, "M[", "]");
+  std::vector<Mat_d<D>> R(M.size());
+  for(std::size_t i = 0; i < M.size(); ++i) R[i] = CGAL::LCT::bound_metric<D>(M[i], hmin, hmax, max_anisotropy);
+  return tensors_out<D>(R);
+}
+
+template <int D>
+py::tuple grade_metrics_d(const py::handle& points, const py::handle& simplices, const py::handle& metrics, double ratio)
+{
+  const std::string who = "grade_metrics";
+  const auto p = to_points<D>(points, "points");
+  const auto s = to_indices<D + 1>(simplices, "simplices");
+  auto M = to_tensors<D>(metrics, "metrics");
+  check_mesh<D, D + 1>(p, s, who);
+  check_vertex_metrics<D>(M, p.size(), who);
+  int sweeps;
+  {
+    py::gil_scoped_release nogil;
+    sweeps = CGAL::LCT::grade_metrics<D, D + 1>(p, s, M, ratio);
+  }
+  return py::make_tuple(tensors_out<D>(M), sweeps);
+}
+
+template <int D>
+double metric_complexity_d(const py::handle& points, const py::handle& simplices, const py::handle& metrics)
+{
+  const std::string who = "metric_complexity";
+  const auto p = to_points<D>(points, "points");
+  const auto s = to_indices<D + 1>(simplices, "simplices");
+  const auto M = to_tensors<D>(metrics, "metrics");
+  check_mesh<D, D + 1>(p, s, who);
+  check_vertex_metrics<D>(M, p.size(), who);
+  return CGAL::LCT::metric_complexity<D>(p, s, M);
+}
+
+template <int D>
+py::array_t<double> scale_metrics_to_complexity_d(const py::handle& points, const py::handle& simplices,
+                                                  const py::handle& metrics, double complexity, const py::dict& options)
+{
+  const std::string who = "scale_metrics_to_complexity";
+  const auto p = to_points<D>(points, "points");
+  const auto s = to_indices<D + 1>(simplices, "simplices");
+  const auto M = to_tensors<D>(metrics, "metrics");
+  const Metric_options o(options);
+  check_mesh<D, D + 1>(p, s, who);
+  std::vector<Mat_d<D>> R;
+  {
+    py::gil_scoped_release nogil;
+    R = with_bounds<std::vector<Mat_d<D>>>(o, lctp::target_complexity(complexity), [&](const auto& np) {
+      return CGAL::LCT::scale_metrics_to_complexity<D>(p, s, M, np);
+    });
+  }
+  return tensors_out<D>(R);
+}
+
+template <int D>
+py::array_t<double> transfer_field_d(const py::handle& points, const py::handle& simplices, const py::handle& values,
+                                     const py::handle& targets)
+{
+  const std::string who = "transfer_field";
+  const auto p = to_points<D>(points, "points");
+  const auto s = to_indices<D + 1>(simplices, "simplices");
+  const auto u = to_values(values, "values");
+  const auto q = to_points<D>(targets, "targets");
+  check_mesh<D, D + 1>(p, s, who);
+  check_not_degenerate<D>(p, s, who);
+  check_targets<D>(q, who);
+  std::vector<double> r;
+  {
+    py::gil_scoped_release nogil;
+    r = CGAL::LCT::transfer_field<D>(p, s, u, q);
+  }
+  return vector_out(r);
+}
+
+template <int D>
+py::array_t<double> transfer_metrics_d(const py::handle& points, const py::handle& simplices, const py::handle& metrics,
+                                       const py::handle& targets)
+{
+  // checked here with the 0-based messages of the other functions (Interpolated_metric_field
+  // numbers its vertices and simplices from 1, as Medit does)
+  const std::string who = "transfer_metrics";
+  const auto p = to_points<D>(points, "points");
+  const auto s = to_indices<D + 1>(simplices, "simplices");
+  const auto M = to_tensors<D>(metrics, "metrics");
+  const auto q = to_points<D>(targets, "targets");
+  check_mesh<D, D + 1>(p, s, who);
+  check_vertex_metrics<D>(M, p.size(), who);
+  check_not_degenerate<D>(p, s, who);
+  check_targets<D>(q, who);
+  std::vector<Mat_d<D>> R;
+  {
+    py::gil_scoped_release nogil;
+    R = CGAL::LCT::transfer_metrics<D>(p, s, M, q);
+  }
+  return tensors_out<D>(R);
+}
+
 } // namespace
 
 PYBIND11_MODULE(_lct, m)
@@ -873,4 +1180,26 @@ PYBIND11_MODULE(_lct, m)
   m.def("check_tensors_2", &check_tensors<2>);
   m.def("check_tensors_3", &check_tensors<3>);
   m.def("box_surface", &box_surface);
+
+  // metrics from a solution (lct/__init__.py dispatches on the shapes)
+  m.def("recover_hessians_2", &recover_hessians_d<2>);
+  m.def("recover_hessians_3", &recover_hessians_d<3>);
+  m.def("recover_surface_hessians", &recover_surface_hessians);
+  m.def("hessian_metrics_2", &hessian_metrics_d<2>);
+  m.def("hessian_metrics_3", &hessian_metrics_d<3>);
+  m.def("surface_hessian_metrics", &surface_hessian_metrics);
+  m.def("intersect_metrics_2", &intersect_metrics_d<2>);
+  m.def("intersect_metrics_3", &intersect_metrics_d<3>);
+  m.def("bound_metrics_2", &bound_metrics_d<2>);
+  m.def("bound_metrics_3", &bound_metrics_d<3>);
+  m.def("grade_metrics_2", &grade_metrics_d<2>);
+  m.def("grade_metrics_3", &grade_metrics_d<3>);
+  m.def("metric_complexity_2", &metric_complexity_d<2>);
+  m.def("metric_complexity_3", &metric_complexity_d<3>);
+  m.def("scale_metrics_to_complexity_2", &scale_metrics_to_complexity_d<2>);
+  m.def("scale_metrics_to_complexity_3", &scale_metrics_to_complexity_d<3>);
+  m.def("transfer_field_2", &transfer_field_d<2>);
+  m.def("transfer_field_3", &transfer_field_d<3>);
+  m.def("transfer_metrics_2", &transfer_metrics_d<2>);
+  m.def("transfer_metrics_3", &transfer_metrics_d<3>);
 }
