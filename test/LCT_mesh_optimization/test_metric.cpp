@@ -507,6 +507,38 @@ TEST(Metric_Operations, TransferToAnotherMesh)
   EXPECT_GE(lin(c).determinant(), m.determinant() * (1 - 1e-12));
 }
 
+TEST(Metric_Operations, BadMeshesAreNamedAndFarTargetsStayDefined)
+{
+  std::vector<P2> p; std::vector<std::array<int, 3>> t;
+  square_mesh(6, 0.3, 91, p, t);
+  std::vector<M2> M(p.size(), M2::Identity());
+  // an index out of range: grade_metrics and metric_complexity read the arrays through it
+  // (found by the Python bindings' checks; before, an out-of-bounds read)
+  std::vector<std::array<int, 3>> bad = t;
+  bad[3][1] = int(p.size()) + 7;
+  try { CGAL::LCT::grade_metrics<2, 3>(p, bad, M, 1.5); FAIL() << "no error"; }
+  catch(const CGAL::LCT::Invalid_input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("grade_metrics: simplex 3 has a vertex index out of range"), std::string::npos) << e.what();
+  }
+  try { CGAL::LCT::metric_complexity<2>(p, bad, M); FAIL() << "no error"; }
+  catch(const CGAL::LCT::Invalid_input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("metric_complexity: simplex 3"), std::string::npos) << e.what();
+  }
+  M.pop_back();
+  EXPECT_THROW(CGAL::LCT::metric_complexity<2>(p, t, M), CGAL::LCT::Invalid_input_error);
+  // a target far outside the mesh: its grid column was converted to int unclamped (undefined
+  // behaviour, caught by the sanitizer build); now it is clamped, and the value is the field's
+  // at a point of the mesh's border (which one is a rounding matter that far away)
+  std::vector<double> u;
+  for(const auto& x : p) u.push_back(1 + x[1]);
+  const auto r = CGAL::LCT::transfer_field<2>(p, t, u, {P2(1e300, 0.5), P2(-1e300, -1e300), P2(0.5, 1e20)});
+  for(double v : r) {
+    EXPECT_TRUE(std::isfinite(v));
+    EXPECT_GE(v, 1. - 1e-12);
+    EXPECT_LE(v, 2. + 1e-12);
+  }
+}
+
 TEST(Metric_Operations, IntersectedFieldsScaledBackToTheComplexity)
 {
   std::vector<P2> p; std::vector<std::array<int, 3>> t;

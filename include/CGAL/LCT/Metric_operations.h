@@ -289,6 +289,10 @@ double metric_complexity(const std::vector<Eigen::Matrix<double, D, 1>>& points,
                          const std::vector<std::array<int, D + 1>>& simplices,
                          const std::vector<Eigen::Matrix<double, D, D>>& metrics)
 {
+  if(metrics.size() != points.size())
+    throw Invalid_input_error("metric_complexity: " + std::to_string(metrics.size()) + " metrics for " +
+                              std::to_string(points.size()) + " vertices");
+  internal::check_simplices<D + 1>(points.size(), simplices, "metric_complexity");
   return internal::complexity_of<D, D, D + 1>(points, simplices, metrics);
 }
 
@@ -309,6 +313,7 @@ int grade_metrics(const std::vector<Eigen::Matrix<double, D, 1>>& points, const 
 {
   if(!(ratio > 1) || !std::isfinite(ratio)) throw Invalid_input_error("grade_metrics: the ratio must be greater than 1");
   if(metrics.size() != points.size()) throw Invalid_input_error("grade_metrics: one metric per vertex is needed");
+  internal::check_simplices<K>(points.size(), simplices, "grade_metrics"); // the edges index the arrays
   const std::vector<Eigen::Matrix<double, D, D>> F(points.size(), Eigen::Matrix<double, D, D>::Identity());
   return internal::grade_in_frames<D, D>(points, internal::simplex_edges<K>(simplices), F, metrics, ratio, 100000);
 }

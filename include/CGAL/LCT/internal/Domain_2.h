@@ -115,6 +115,54 @@ void mark_nesting_levels(CDT& cdt)
   }
 }
 
+/// Inserts the boundary points of `pieces` (discretise_boundary) into `cdt`, with a constrained
+/// edge between consecutive points of each loop, and numbers the vertices (info) in boundary
+/// order. Throws when the loops touch (a point twice, or crossing constraints).
+template <typename CDT, typename Pieces>
+void insert_boundary(const Pieces& pieces, CDT& cdt)
+{
+  typedef typename CDT::Geom_traits::Point_2 Point_2;
+  typedef typename CDT::Vertex_handle Vertex_handle;
+  std::size_t n_boundary = 0;
+  for(const auto& l : pieces) n_boundary += l.size();
+  const std::string touching = "boundary loops touch each other (a vertex is shared or lies on another loop)";
+  if(n_boundary <= defaults::ordered_boundary_insertion) {
+    // the boundary points in their order along the loops, each constrained edge after its loop
+    for(const auto& loop : pieces) {
+      std::vector<Vertex_handle> vh;
+      for(const auto& pc : loop) vh.push_back(cdt.insert(Point_2(pc.first[0], pc.first[1])));
+      for(std::size_t i = 0; i < vh.size(); ++i) cdt.insert_constraint(vh[i], vh[(i + 1) % vh.size()]);
+    }
+    int next_id = 0;
+    for(auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) v->info() = next_id++;
+  } else {
+    // A long boundary: inserted one by one along a straight side, each point flips about as many
+    // edges as there are points before it (a hostile metric's 41 641 points on a triangle took
+    // 4.7 s, and minutes under the sanitizers; the fuzz target optimize_2 found it). CGAL's range
+    // insertion sorts them spatially first (0.035 s); the vertices are then numbered in boundary
+    // order, as the ordered insertion numbers them. Up to defaults::ordered_boundary_insertion
+    // points the ordered insertion is kept: the start meshes, and so the results, of every
+    // example are defined by its order of the triangles.
+    std::vector<std::pair<Point_2, int>> pts;
+    pts.reserve(n_boundary);
+    for(const auto& loop : pieces)
+      for(const auto& pc : loop) pts.push_back({Point_2(pc.first[0], pc.first[1]), int(pts.size())});
+    cdt.insert(pts.begin(), pts.end());
+    std::vector<Vertex_handle> vh(n_boundary);
+    for(auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) vh[v->info()] = v;
+    for(const auto& h : vh)
+      if(h == Vertex_handle()) throw Invalid_input_error(touching); // a point inserted twice
+    std::size_t first = 0;
+    for(const auto& loop : pieces) {
+      for(std::size_t i = 0; i < loop.size(); ++i) cdt.insert_constraint(vh[first + i], vh[first + (i + 1) % loop.size()]);
+      first += loop.size();
+    }
+    if(cdt.number_of_vertices() != n_boundary) throw Invalid_input_error(touching);
+    for(std::size_t g = 0; g < n_boundary; ++g) vh[g]->info() = int(g);
+  }
+  if(cdt.number_of_vertices() != n_boundary) throw Invalid_input_error(touching);
+}
+
 /// Constrained Delaunay triangulation of the boundary vertices, domain = odd nesting level.
 template <typename MetricField>
 void build_mesh_from_polygon(const std::vector<Polygon_loop_2>& loops, const MetricField& metric,
@@ -133,44 +181,7 @@ void build_mesh_from_polygon(const std::vector<Polygon_loop_2>& loops, const Met
   auto pieces = discretise_boundary(loops, metric, boundary_edge_length, segments);
   CDT cdt;
   std::map<std::pair<int, int>, int> edge_seg;
-  std::size_t n_boundary = 0;
-  for(const auto& l : pieces) n_boundary += l.size();
-  const std::string touching = "boundary loops touch each other (a vertex is shared or lies on another loop)";
-  if(n_boundary <= defaults::ordered_boundary_insertion) {
-    // the boundary points in their order along the loops, each constrained edge after its loop
-    for(const auto& loop : pieces) {
-      std::vector<CDT::Vertex_handle> vh;
-      for(const auto& pc : loop) vh.push_back(cdt.insert(K::Point_2(pc.first[0], pc.first[1])));
-      for(std::size_t i = 0; i < vh.size(); ++i) cdt.insert_constraint(vh[i], vh[(i + 1) % vh.size()]);
-    }
-    int next_id = 0;
-    for(auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) v->info() = next_id++;
-  } else {
-    // A long boundary: inserted one by one along a straight side, each point flips about as many
-    // edges as there are points before it (a hostile metric's 41 641 points on a triangle took
-    // 4.7 s, and minutes under the sanitizers; the fuzz target optimize_2 found it). CGAL's range
-    // insertion sorts them spatially first (0.035 s); the vertices are then numbered in boundary
-    // order, as the ordered insertion numbers them. Up to defaults::ordered_boundary_insertion
-    // points the ordered insertion is kept: the start meshes, and so the results, of every
-    // example are defined by its order of the triangles.
-    std::vector<std::pair<K::Point_2, int>> pts;
-    pts.reserve(n_boundary);
-    for(const auto& loop : pieces)
-      for(const auto& pc : loop) pts.push_back({K::Point_2(pc.first[0], pc.first[1]), int(pts.size())});
-    cdt.insert(pts.begin(), pts.end());
-    std::vector<CDT::Vertex_handle> vh(n_boundary);
-    for(auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) vh[v->info()] = v;
-    for(const auto& h : vh)
-      if(h == CDT::Vertex_handle()) throw Invalid_input_error(touching); // a point inserted twice
-    std::size_t first = 0;
-    for(const auto& loop : pieces) {
-      for(std::size_t i = 0; i < loop.size(); ++i) cdt.insert_constraint(vh[first + i], vh[first + (i + 1) % loop.size()]);
-      first += loop.size();
-    }
-    if(cdt.number_of_vertices() != n_boundary) throw Invalid_input_error(touching);
-    for(std::size_t g = 0; g < n_boundary; ++g) vh[g]->info() = int(g);
-  }
-  if(cdt.number_of_vertices() != n_boundary) throw Invalid_input_error(touching);
+  insert_boundary(pieces, cdt);
   std::map<std::pair<double, double>, int> id_of;
   for(auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
     id_of[{v->point().x(), v->point().y()}] = v->info();

@@ -115,7 +115,16 @@ private:
       for_box(c0, c1, [&](const std::array<int, D>& c) { m_grid[index(c)].push_back(t); });
     }
   }
-  int cell(int k, double x) const { return std::max(0, std::min(m_n[k] - 1, int((x - m_lo[k]) / m_cell[k]))); }
+  /// the grid column of coordinate x along axis k, clamped to the grid; the clamping is done
+  /// before the conversion to int, which overflows (undefined behaviour) for a point far outside
+  /// the grid, and a NaN goes to column 0
+  int cell(int k, double x) const
+  {
+    const double c = (x - m_lo[k]) / m_cell[k];
+    if(!(c > 0.)) return 0;
+    if(c >= double(m_n[k] - 1)) return m_n[k] - 1;
+    return int(c);
+  }
   std::size_t index(const std::array<int, D>& c) const
   {
     std::size_t i = 0;
