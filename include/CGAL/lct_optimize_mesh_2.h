@@ -8,6 +8,7 @@
 #include <CGAL/LCT/Named_function_parameters.h>
 #include <CGAL/LCT/Exceptions.h>
 #include <CGAL/LCT/internal/Triangle_optimizer.h>
+#include <CGAL/Real_timer.h>
 #include <CGAL/LCT/internal/Domain_2.h>
 #include <CGAL/LCT/internal/Triangulation_2_conversion.h>
 #include <CGAL/LCT/Scaled_metric_field.h>
@@ -265,9 +266,16 @@ mesh_polygon_2(const std::vector<std::vector<Eigen::Vector2d>>& loops, const Met
   using parameters::choose_parameter;
   using parameters::get_parameter;
   const std::size_t nv = choose_parameter(get_parameter(np, internal_np::number_of_vertices), std::size_t(0));
-  const internal::Optimizer_options o = internal::options_from_np(np);
+  internal::Optimizer_options o = internal::options_from_np(np);
+  Real_timer setup;
+  setup.start();
   internal::Triangle_mesh_2 mesh;
   internal::build_initial_polygon_mesh(loops, metric, o.target_edge_length, nv, mesh, o.refine ? o.max_vertices : 0);
+  // maximum_running_time bounds the whole call: the start mesh's time (the boundary's
+  // discretisation and triangulation, the vertex estimates) is taken from the optimiser's share
+  // (a hostile metric's 41 641 boundary points took a fifth of a 0.5 s limit); a positive rest
+  // however small, 0 meaning no limit
+  if(o.time_limit > 0) o.time_limit = std::max(o.time_limit - setup.time(), 1e-6);
   const Mesh_optimization_return_code rc = internal::run_optimizer(mesh, metric, o, nv);
   internal::export_mesh(mesh, points, triangles, boundary_edges);
   return rc;

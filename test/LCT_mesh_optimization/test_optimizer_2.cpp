@@ -2026,6 +2026,29 @@ TEST(HostileMetric_2, TimeLimitIsHonouredAndEndsWithTheWorstElementPass)
   EXPECT_TRUE(array_mesh_is_valid(pts, tris, 1., 1));
 }
 
+TEST(HostileMetric_2, TimeLimitBoundsTheWholeCallWithALongBoundary)
+{
+  // diag(2.5e9, 1) on the unit square: 50 000 boundary points on each horizontal side. Before,
+  // their insertion into the constrained Delaunay triangulation alone took about 80 s (327 s
+  // with twice as many points) whatever the time limit; now it is spatially sorted, and its time
+  // counts against maximum_running_time
+  const Loops square{{P2(0, 0), P2(1, 0), P2(1, 1), P2(0, 1)}};
+  const Uniform_metric_field<2> metric((M2() << 2.5e9, 0, 0, 1).finished());
+  std::vector<P2> pts;
+  std::vector<std::array<int, 3>> tris;
+  CGAL::Real_timer t;
+  t.start();
+  const auto rc = mesh_polygon_2(square, metric, pts, tris, lct::maximum_running_time(0.5));
+  const double elapsed = t.time();
+  std::printf("time limit 0.5 s with 100 000 boundary points: %.3f s, %zu vertices\n", elapsed, pts.size());
+  EXPECT_EQ(rc, CGAL::TIME_LIMIT_REACHED);
+  EXPECT_GE(pts.size(), 100000u);
+#if !defined(__SANITIZE_ADDRESS__)
+  EXPECT_LE(elapsed, 0.5 * 1.1 + 0.15); // the limit, and the copy of the result out
+#endif
+  EXPECT_TRUE(array_mesh_is_valid(pts, tris, 1., 1));
+}
+
 namespace {
 /// the fuzzer's star polygon: corners at angles `ang` and radii `r` around (0.5, 0.5)
 Loops star_polygon(const std::vector<double>& ang, const std::vector<double>& r)
