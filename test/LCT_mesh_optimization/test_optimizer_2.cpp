@@ -51,6 +51,16 @@ namespace {
 
 using namespace CGAL::LCT;
 using namespace CGAL::LCT::internal;
+
+// AddressSanitizer builds (gcc defines __SANITIZE_ADDRESS__, clang has __has_feature): the timing
+// bounds of the time-limit tests are looser or not checked there
+#if defined(__SANITIZE_ADDRESS__)
+#  define LCT_TEST_UNDER_ASAN 1
+#elif defined(__has_feature)
+#  if __has_feature(address_sanitizer)
+#    define LCT_TEST_UNDER_ASAN 1
+#  endif
+#endif
 namespace lct = CGAL::LCT::parameters;
 
 typedef Eigen::Vector2d P2;
@@ -2013,7 +2023,7 @@ TEST(HostileMetric_2, TimeLimitIsHonouredAndEndsWithTheWorstElementPass)
   const auto rc = opt.run();
   std::printf("time limit 1 s: %.3f s, %zu vertices\n", opt.statistics().seconds, mesh.number_of_vertices());
   EXPECT_EQ(rc, CGAL::TIME_LIMIT_REACHED);
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(LCT_TEST_UNDER_ASAN)
   // under the sanitizers (about 12 times slower) an operation between two checks of the clock
   // lasts longer; measured 1.25 s on 2 busy cores
   EXPECT_LE(opt.statistics().seconds, 1.35);
@@ -2043,7 +2053,7 @@ TEST(HostileMetric_2, TimeLimitBoundsTheWholeCallWithALongBoundary)
   std::printf("time limit 0.5 s with 100 000 boundary points: %.3f s, %zu vertices\n", elapsed, pts.size());
   EXPECT_EQ(rc, CGAL::TIME_LIMIT_REACHED);
   EXPECT_GE(pts.size(), 100000u);
-#if !defined(__SANITIZE_ADDRESS__)
+#if !defined(LCT_TEST_UNDER_ASAN)
   EXPECT_LE(elapsed, 0.5 * 1.1 + 0.15); // the limit, and the copy of the result out
 #endif
   EXPECT_TRUE(array_mesh_is_valid(pts, tris, 1., 1));
