@@ -21,6 +21,7 @@
 #include <CGAL/Real_timer.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -175,7 +176,7 @@ public:
     bool refine = m_opt.refine;
     int quiet_iterations = 0, late_rescans = 0;
     std::vector<std::size_t> counts;
-    std::vector<std::size_t> state, last_state; // see repeats_itself()
+    std::array<std::size_t, 5> last_state{}; // see repeats_itself()
     for(int it = 1; it <= max_outer; ++it) {
       std::size_t ns = 0, nc = 0;
       if(refine) {
@@ -194,7 +195,7 @@ public:
       ++m_stats.outer_iterations;
       report(it, ns, nc, flips0, moves0, conv, refine);
       if(time_is_up()) { rc = TIME_LIMIT_REACHED; break; }
-      if(refine && repeats_itself(ns, nc, m_stats.accepted_moves - moves0, state, last_state)) refine = false;
+      if(refine && repeats_itself(ns, nc, m_stats.accepted_moves - moves0, last_state)) refine = false;
       const bool still = conv < m_opt.convergence || frozen;
       // the relaxation may have moved simplices beyond the geometric tolerance after this
       // iteration's error scan: a settled run scans once more, and goes on if that splits (the
@@ -251,12 +252,12 @@ public:
   /// the relaxation moved no vertex, in this iteration and the one before. Every further
   /// iteration would give the same mesh again (Fig. 16 repeated one state for five iterations
   /// until the band rule of regularise() stopped it), so the regularisation stops here.
-  bool repeats_itself(std::size_t ns, std::size_t nc, std::size_t moves, std::vector<std::size_t>& state,
-                      std::vector<std::size_t>& last_state) const
+  /// `last_state` holds the previous iteration's state and is updated
+  bool repeats_itself(std::size_t ns, std::size_t nc, std::size_t moves, std::array<std::size_t, 5>& last_state) const
   {
-    state = {derived().number_of_vertices(), derived().number_of_cells(), ns, nc, moves};
+    const std::array<std::size_t, 5> state{derived().number_of_vertices(), derived().number_of_cells(), ns, nc, moves};
     const bool same = moves == 0 && ns == nc && state == last_state;
-    state.swap(last_state);
+    last_state = state;
     return same;
   }
 

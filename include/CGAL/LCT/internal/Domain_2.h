@@ -157,7 +157,6 @@ void insert_boundary(const Pieces& pieces, CDT& cdt)
       for(std::size_t i = 0; i < loop.size(); ++i) cdt.insert_constraint(vh[first + i], vh[first + (i + 1) % loop.size()]);
       first += loop.size();
     }
-    if(cdt.number_of_vertices() != n_boundary) throw Invalid_input_error(touching);
     for(std::size_t g = 0; g < n_boundary; ++g) vh[g]->info() = int(g);
   }
   if(cdt.number_of_vertices() != n_boundary) throw Invalid_input_error(touching);
