@@ -11,6 +11,7 @@
 #include "lct_test_tools.h"
 #include "test_meshes.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -18,6 +19,7 @@
 #include <random>
 #include <set>
 #include <sys/wait.h>
+#include <unordered_map>
 
 namespace {
 typedef Eigen::Vector3d P3;
@@ -265,6 +267,113 @@ TEST(Volume3_, EdgeRemovalDoes32And44FlipsAndTheInverse23)
     EXPECT_TRUE(m.edge_exists(0, 1));
     EXPECT_LT(opt.total_energy(), e0);
     expect_valid(m, b);
+  }
+}
+
+// The edge removal's programme computes its triangle costs lazily (Ring_triangulation_dp): on
+// random non-negative costs (some excluded) it finds the optimum of the eager programme (every
+// cost known, the textbook recursion written out here), the same triangulation, and, with a
+// bound, reports only optima below it
+TEST(Volume3_, LazyRingTriangulationFindsTheEagerOptimum)
+{
+  using CGAL::LCT::internal::Ring_triangulation_dp;
+  const double INF = Ring_triangulation_dp::INF;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(0., 1.);
+  std::size_t asked = 0, all = 0;
+  for(int trial = 0; trial < 3000; ++trial) {
+    const int n = 3 + trial % 6;
+    const bool sums = trial % 5 != 0;
+    double cost[8][8][8];
+    for(int i = 0; i < n; ++i)
+      for(int k = i + 1; k < n; ++k)
+        for(int j = k + 1; j < n; ++j) cost[i][k][j] = U(rng) < 0.15 ? INF : (sums ? U(rng) : U(rng) - 0.5);
+    // eager: every triangle's cost, the first best k of each sub-polygon
+    double C[8][8];
+    int K[8][8];
+    for(int len = 1; len < n; ++len)
+      for(int i = 0; i + len < n; ++i) {
+        const int j = i + len;
+        C[i][j] = len == 1 ? (sums ? 0. : -INF) : INF;
+        K[i][j] = -1;
+        for(int k = i + 1; k < j; ++k) {
+          if(cost[i][k][j] == INF || C[i][k] == INF || C[k][j] == INF) continue;
+          const double v = sums ? C[i][k] + C[k][j] + cost[i][k][j] : std::max({C[i][k], C[k][j], cost[i][k][j]});
+          if(v < C[i][j]) { C[i][j] = v; K[i][j] = k; }
+        }
+      }
+    all += std::size_t(n * (n - 1) * (n - 2) / 6);
+    Ring_triangulation_dp dp;
+    dp.n = n;
+    dp.sum_costs = sums;
+    const double bound = trial % 3 == 0 ? INF : C[0][n - 1] + (trial % 2 ? 1e-3 : -1e-3);
+    const double best = dp.solve([&](int i, int k, int j) { return cost[i][k][j]; }, bound);
+    asked += dp.costs_asked;
+    if(C[0][n - 1] < bound) {
+      ASSERT_EQ(best, C[0][n - 1]) << "trial " << trial;
+      std::vector<std::array<int, 3>> lazy, eager;
+      dp.for_each_triangle([&](int i, int k, int j) { lazy.push_back({{i, k, j}}); });
+      std::vector<std::pair<int, int>> todo = {{0, n - 1}};
+      while(!todo.empty()) {
+        const auto ij = todo.back();
+        todo.pop_back();
+        if(ij.second - ij.first < 2) continue;
+        const int k = K[ij.first][ij.second];
+        eager.push_back({{ij.first, k, ij.second}});
+        todo.push_back({ij.first, k});
+        todo.push_back({k, ij.second});
+      }
+      EXPECT_EQ(lazy, eager) << "trial " << trial;
+    } else {
+      EXPECT_TRUE(!(best < bound)) << "trial " << trial;
+    }
+  }
+  // the point of it: fewer costs computed
+  EXPECT_LT(asked, all);
+}
+
+// The flip passes' memory (Flat_stamp_map) answers as a std::unordered_map would, through
+// insertions, overwrites, erasures, clears and growth
+TEST(Volume3_, FlatStampMapAnswersAsAnUnorderedMap)
+{
+  using namespace CGAL::LCT::internal;
+  Flat_stamp_map<std::uint64_t, Mixed_uint64_hash> flat;
+  Flat_stamp_map<Tet_face_key, Tet_face_hash> faces;
+  std::unordered_map<std::uint64_t, std::uint64_t> ref;
+  std::mt19937 rng(3);
+  for(int step = 0; step < 400000; ++step) {
+    const std::uint64_t k = tet_edge_key(int(rng() % 3000), int(rng() % 3000));
+    const unsigned op = rng() % 100;
+    if(op < 50) {
+      flat.set(k, std::uint64_t(step));
+      ref[k] = std::uint64_t(step);
+    } else if(op < 75) {
+      flat.erase(k);
+      ref.erase(k);
+    } else if(op == 99 && step % 7 == 0) {
+      flat.clear();
+      ref.clear();
+    }
+    const auto it = ref.find(k);
+    const std::uint64_t* f = flat.find(k);
+    ASSERT_EQ(f != nullptr, it != ref.end()) << "step " << step;
+    if(f) ASSERT_EQ(*f, it->second);
+  }
+  for(const auto& kv : ref) {
+    const std::uint64_t* f = flat.find(kv.first);
+    ASSERT_TRUE(f && *f == kv.second);
+  }
+  // face keys: any vertex order names the same face
+  faces.set(Tet_face_key(5, 1, 9), 42);
+  ASSERT_TRUE(faces.find(Tet_face_key(9, 5, 1)) && *faces.find(Tet_face_key(1, 9, 5)) == 42);
+  EXPECT_EQ(faces.find(Tet_face_key(5, 1, 8)), nullptr);
+  faces.erase(Tet_face_key(1, 5, 9));
+  EXPECT_EQ(faces.find(Tet_face_key(5, 1, 9)), nullptr);
+  // 70 000 epochs: the 16-bit epoch wraps and still empties the table
+  for(int e = 0; e < 70000; ++e) {
+    faces.clear();
+    EXPECT_EQ(faces.find(Tet_face_key(1, 2, 3)), nullptr);
+    faces.set(Tet_face_key(1, 2, 3), std::uint64_t(e));
   }
 }
 

@@ -39,6 +39,7 @@ inline std::uint64_t tet_edge_key(int a, int b)
 struct Tet_face_key
 {
   int v[3];
+  Tet_face_key() : v{-1, -1, -1} {}
   Tet_face_key(int a, int b, int c)
   {
     v[0] = a; v[1] = b; v[2] = c;
@@ -162,6 +163,11 @@ public:
     return (tensor[t[0]] + tensor[t[1]] + tensor[t[2]] + tensor[t[3]]) / 4.;
   }
   double energy(const Tet& t) const { return simplex_energy<3>(points(t), simplex_tensor(t)); }
+  /// the same, given volume(t)
+  double energy(const Tet& t, double signed_vol) const
+  {
+    return std::abs(signed_vol) * edge_form<3>(points(t), simplex_tensor(t)) / 20.;
+  }
   double mean_ratio(const Tet& t) const { return tetrahedron_mean_ratio(points(t), simplex_tensor(t)); }
 
   void tets_of_edge(int a, int b, std::vector<int>& out) const

@@ -18,6 +18,7 @@
 // worst-element and radius-edge post-passes).
 
 #include <CGAL/LCT/internal/Alternating_driver.h>
+#include <CGAL/LCT/internal/Flat_stamp_map.h>
 #include <CGAL/LCT/internal/Tet_mesh_3.h>
 #include <CGAL/LCT/internal/Volume_boundary_3.h>
 #include <CGAL/LCT/internal/vertex_relaxation.h>
@@ -276,7 +277,8 @@ public:
   /// edge removal of (a, b), the 3-2 ... 7-10 flips and the boundary 2-2 flip (Tet_optimizer_3/edge_removal.h)
   bool try_edge_removal(int a, int b, Criterion c);
   bool edge_removal_ring(int a, int b, bool& closed);
-  void edge_removal_costs(int a, int b, bool closed, Criterion c, bool guard, double q_min, Ring_triangulation_dp& dp) const;
+  double solve_edge_removal(int a, int b, bool closed, Criterion c, bool guard, double q_min, double bound,
+                            Ring_triangulation_dp& dp) const;
   /// flips until none applies, starting from the tetrahedra in `stack` (all when empty)
   std::size_t flip_pass(Criterion c = ENERGY, std::vector<int> stack = {});
 
@@ -345,8 +347,8 @@ private:
   std::vector<char> m_error_changed; // per vertex: moved or re-linked since the last error scan
   // the flips that failed, with the change stamp of the mesh then (Tet_mesh_3::changed_since):
   // an edge or face is tried again only once one of its vertices changed, or the criterion did
-  std::unordered_map<std::uint64_t, std::uint64_t> m_tried_edges;
-  std::unordered_map<Tet_face_key, std::uint64_t, Tet_face_hash> m_tried_faces;
+  Flat_stamp_map<std::uint64_t, Mixed_uint64_hash> m_tried_edges;
+  Flat_stamp_map<Tet_face_key, Tet_face_hash> m_tried_faces;
   int m_tried_criterion = -1;
   double m_tried_floor = 0.;
   Ring_triangulation_dp m_dp;

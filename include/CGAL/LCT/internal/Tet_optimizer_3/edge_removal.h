@@ -42,37 +42,45 @@ bool Tet_optimizer_3<MetricField>::edge_removal_ring(int a, int b, bool& closed)
   return true;
 }
 
-/// the costs of the ring's triangles (i, j, k), each giving the tetrahedra (i, j, k, b) and
-/// (i, k, j, a): their energy sum (ENERGY) or minus their smallest quality, infinite when a
-/// tetrahedron is below the volume floor or, with `guard` (always for DIHEDRAL and RADIUS_EDGE),
-/// below q_min
+/// the optimal retriangulation of the ring (Ring_triangulation_dp), each triangle (i, j, k) of
+/// it giving the tetrahedra (i, j, k, b) and (i, k, j, a), at the cost of their energy sum
+/// (ENERGY) or minus their smallest quality; a triangle is excluded when a chord of it is an
+/// edge of the mesh already, when a tetrahedron is below the volume floor or, with `guard`
+/// (always for DIHEDRAL and RADIUS_EDGE), below q_min. The costs are computed only for the
+/// triangles the programme asks for; the chords are looked up once each
 template <typename MetricField>
-void Tet_optimizer_3<MetricField>::edge_removal_costs(int a, int b, bool closed, Criterion c, bool guard,
-                                                       double q_min, Ring_triangulation_dp& dp) const
+double Tet_optimizer_3<MetricField>::solve_edge_removal(int a, int b, bool closed, Criterion c, bool guard,
+                                                        double q_min, double bound, Ring_triangulation_dp& dp) const
 {
   const Tet_mesh_3& m = m_mesh;
   const int n = dp.n;
-  bool chord[8][8];
+  // chord[i][j] (i < j): 1 allowed, 0 an edge of the mesh already, -1 not looked up yet
+  signed char chord[Ring_triangulation_dp::max_size][Ring_triangulation_dp::max_size];
   for(int i = 0; i < n; ++i)
     for(int j = i + 1; j < n; ++j)
-      chord[i][j] = j == i + 1 || (closed && i == 0 && j == n - 1) || !m.edge_exists(m_ring[i], m_ring[j]);
-  for(int i = 0; i < n; ++i)
-    for(int j = i + 1; j < n; ++j)
-      for(int k = j + 1; k < n; ++k) {
-        dp.cost[i][j][k] = Ring_triangulation_dp::INF;
-        if(!chord[i][j] || !chord[j][k] || !chord[i][k]) continue;
-        const Tet t1 = {{m_ring[i], m_ring[j], m_ring[k], b}}, t2 = {{m_ring[i], m_ring[k], m_ring[j], a}};
-        if(!(m.volume(t1) > m_floor) || !(m.volume(t2) > m_floor)) continue;
-        double q1 = 1., q2 = 1.;
-        if(c != ENERGY || guard) {
-          auto fails = [&](double q) { return c == ENERGY ? q < q_min : q <= q_min + 1e-9; };
-          q1 = criterion_quality(t1, c);
-          if(fails(q1)) continue;
-          q2 = criterion_quality(t2, c);
-          if(fails(q2)) continue;
-        }
-        dp.cost[i][j][k] = c == ENERGY ? m.energy(t1) + m.energy(t2) : -std::min(q1, q2);
-      }
+      chord[i][j] = (j == i + 1 || (closed && i == 0 && j == n - 1)) ? 1 : -1;
+  auto allowed = [&](int i, int j) {
+    if(chord[i][j] < 0) chord[i][j] = m.edge_exists(m_ring[i], m_ring[j]) ? 0 : 1;
+    return chord[i][j] == 1;
+  };
+  auto cost = [&](int i, int j, int k) {
+    if(!allowed(i, j) || !allowed(j, k) || !allowed(i, k)) return Ring_triangulation_dp::INF;
+    const Tet t1 = {{m_ring[i], m_ring[j], m_ring[k], b}}, t2 = {{m_ring[i], m_ring[k], m_ring[j], a}};
+    const double v1 = m.volume(t1);
+    if(!(v1 > m_floor)) return Ring_triangulation_dp::INF;
+    const double v2 = m.volume(t2);
+    if(!(v2 > m_floor)) return Ring_triangulation_dp::INF;
+    double q1 = 1., q2 = 1.;
+    if(c != ENERGY || guard) {
+      auto fails = [&](double q) { return c == ENERGY ? q < q_min : q <= q_min + 1e-9; };
+      q1 = criterion_quality(t1, c);
+      if(fails(q1)) return Ring_triangulation_dp::INF;
+      q2 = criterion_quality(t2, c);
+      if(fails(q2)) return Ring_triangulation_dp::INF;
+    }
+    return c == ENERGY ? m.energy(t1, v1) + m.energy(t2, v2) : -std::min(q1, q2);
+  };
+  return dp.solve(cost, bound);
 }
 
 /// Edge removal of (a, b) (Shewchuk 2002): the ring polygon is retriangulated, each triangle
@@ -106,8 +114,9 @@ bool Tet_optimizer_3<MetricField>::try_edge_removal(int a, int b, Criterion c)
       m_new.push_back({{m_ring[i], m_ring[j], m_ring[k], a}});
     });
   };
-  edge_removal_costs(a, b, closed, c, false, q_min, dp);
-  double best = dp.solve();
+  // ENERGY: only a retriangulation of lower energy is wanted (the programme may stop short of the others)
+  const double bound = c == ENERGY ? e_old * (1. - 1e-12) : Ring_triangulation_dp::INF;
+  double best = solve_edge_removal(a, b, closed, c, false, q_min, bound, dp);
   if(best == Ring_triangulation_dp::INF) return false;
   if(c == ENERGY && !(best < e_old * (1. - 1e-12))) return false;
   collect();
@@ -117,8 +126,7 @@ bool Tet_optimizer_3<MetricField>::try_edge_removal(int a, int b, Criterion c)
     bool ok = true;
     for(const Tet& t : m_new) ok = ok && m.mean_ratio(t) >= q_min;
     if(!ok) {
-      edge_removal_costs(a, b, closed, c, true, q_min, dp);
-      best = dp.solve();
+      best = solve_edge_removal(a, b, closed, c, true, q_min, bound, dp);
       if(best == Ring_triangulation_dp::INF || !(best < e_old * (1. - 1e-12))) return false;
       collect();
     }

@@ -119,18 +119,18 @@ std::size_t Tet_optimizer_3<MetricField>::flip_pass(Criterion c, std::vector<int
     for(int k = 0; k < 4 && !done; ++k) {
       const int a = T[(k + 1) % 4], b = T[(k + 2) % 4], cc = T[(k + 3) % 4];
       const Tet_face_key f(a, b, cc);
-      const auto it = m_tried_faces.find(f);
-      if(it != m_tried_faces.end() && (c == ENERGY || !m.changed_since({{a, b, cc, a}}, it->second))) continue;
+      const std::uint64_t* tried = m_tried_faces.find(f);
+      if(tried && (c == ENERGY || !m.changed_since({{a, b, cc, a}}, *tried))) continue;
       done = try_flip_23(t, k, c);
-      if(!done) m_tried_faces[f] = ++m.stamp_counter;
+      if(!done) m_tried_faces.set(f, ++m.stamp_counter);
     }
     for(int e = 0; e < 6 && !done; ++e) {
       const int a = T[E[e][0]], b = T[E[e][1]];
       const std::uint64_t key = tet_edge_key(a, b);
-      const auto it = m_tried_edges.find(key);
-      if(it != m_tried_edges.end() && (c == ENERGY || !m.changed_since({{a, b, a, b}}, it->second))) continue;
+      const std::uint64_t* tried = m_tried_edges.find(key);
+      if(tried && (c == ENERGY || !m.changed_since({{a, b, a, b}}, *tried))) continue;
       done = try_edge_removal(a, b, c);
-      if(!done) m_tried_edges[key] = ++m.stamp_counter;
+      if(!done) m_tried_edges.set(key, ++m.stamp_counter);
     }
     if(!done) continue;
     ++n;
