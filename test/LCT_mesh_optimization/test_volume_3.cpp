@@ -332,6 +332,43 @@ TEST(Volume3_, LazyRingTriangulationFindsTheEagerOptimum)
   EXPECT_LT(asked, all);
 }
 
+// Across energy passes the flip passes skip what failed while nothing around it has changed
+// (the mesh's stamps); a move stamped as the relaxation stamps it makes them try again
+TEST(Volume3_, EnergyFlipPassesRetryOnlyWhatChanged)
+{
+  const CGAL::LCT::Uniform_metric_field<3> metric(M3::Identity());
+  CGAL::LCT::internal::Optimizer_options o;
+  o.quality_guard = 0.;
+  // a flat bipyramid: its short axis edge is the one of lowest energy
+  Tet_grid g = bipyramid(4, 0.3);
+  Volume_boundary_3 b;
+  Tet_mesh_3 m = CGAL::LCT::internal::tet_mesh_from_tetrahedra(g.pts, g.tets, {}, 80., b);
+  Uniform_optimizer opt(m, b, metric, o);
+  opt.update_tensors();
+  EXPECT_EQ(opt.flip_pass(), 0u);
+  const std::uint64_t s = ++m.stamp_counter;
+  EXPECT_FALSE(m.edge_star_changed_since(0, 1, s));
+  // the apexes moved apart without a stamp: the memory still answers "fails"
+  m.point[0] = P3(0, 0, -3);
+  m.point[1] = P3(0, 0, 3);
+  EXPECT_EQ(opt.flip_pass(), 0u);
+  EXPECT_TRUE(m.edge_exists(0, 1));
+  // stamped (Tet_optimizer_3::relax_vertex stamps every move): the edge is tried and removed
+  m.stamp_star(1);
+  EXPECT_TRUE(m.edge_star_changed_since(0, 1, s));
+  EXPECT_GE(opt.flip_pass(), 1u);
+  EXPECT_FALSE(m.edge_exists(0, 1));
+  for(int t = 0; t < int(m.tet.size()); ++t)
+    if(m.alive[t]) EXPECT_GT(m.volume(m.tet[t]), 0.); // (the moved apexes are off the old boundary: no expect_valid)
+  // a ring vertex's stamp counts too (the chords between ring vertices are looked up elsewhere)
+  Tet_grid g2 = bipyramid(5, 0.3);
+  Tet_mesh_3 m2 = CGAL::LCT::internal::tet_mesh_from_tetrahedra(g2.pts, g2.tets, {}, 80., b);
+  const std::uint64_t s2 = ++m2.stamp_counter;
+  m2.stamp(4);
+  EXPECT_TRUE(m2.edge_star_changed_since(0, 1, s2));
+  EXPECT_FALSE(m2.edge_star_changed_since(0, 1, m2.stamp_counter + 1));
+}
+
 // The flip passes' memory (Flat_stamp_map) answers as a std::unordered_map would, through
 // insertions, overwrites, erasures, clears and growth
 TEST(Volume3_, FlatStampMapAnswersAsAnUnorderedMap)

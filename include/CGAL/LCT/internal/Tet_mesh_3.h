@@ -128,7 +128,7 @@ public:
     if(v >= int(vertex_stamp.size())) vertex_stamp.resize(point.size(), 0);
     return vertex_stamp[v] = ++stamp_counter;
   }
-  /// v moved: v and its neighbours
+  /// v moved (its position or tensor): v and its neighbours
   void stamp_star(int v)
   {
     stamp(v);
@@ -138,6 +138,15 @@ public:
   bool changed_since(const Tet& t, std::uint64_t s) const
   {
     for(int v : t) if(v >= int(vertex_stamp.size()) || vertex_stamp[v] >= s) return true;
+    return false;
+  }
+
+  /// has a vertex of a tetrahedron around edge (a, b) changed since stamp s?
+  bool edge_star_changed_since(int a, int b, std::uint64_t s) const
+  {
+    if(changed_since({{a, b, a, b}}, s)) return true;
+    for(int t : inc[a])
+      if(has(tet[t], b) && changed_since(tet[t], s)) return true;
     return false;
   }
 

@@ -113,6 +113,7 @@ public:
 
   void update_tensors()
   {
+    m_tried_criterion = -1; // every tensor changes: the flips' memory of failures is void (flip_pass)
     for(int v = 0; v < int(m_mesh.point.size()); ++v)
       if(m_mesh.vertex_alive[v]) m_mesh.tensor[v] = metric_at(m_mesh.point[v]);
   }
@@ -180,6 +181,7 @@ public:
     ++m_stats.accepted_moves;
     m.point[v] = u.p;
     m.tensor[v] = u.M;
+    m.stamp_star(v); // the flips that failed around v may succeed now (flip_pass)
     return u.metric_move;
   }
 

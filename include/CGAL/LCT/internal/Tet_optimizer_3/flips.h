@@ -90,14 +90,19 @@ std::size_t Tet_optimizer_3<MetricField>::flip_pass(Criterion c, std::vector<int
   std::vector<int> uniq;
   for(int t : stack) if(!m_in_stack[t]) { m_in_stack[t] = 1; uniq.push_back(t); }
   stack.swap(uniq);
-  // failures are remembered across the passes of one quality criterion (the sliver and
-  // radius-edge passes: no relaxation in between); the energy passes start afresh
-  if(c == ENERGY || m_tried_criterion != int(c) || m_tried_floor != m_to.rho_pass_min_dihedral) {
+  // failures are remembered across the passes of one criterion. Within a pass, an edge or face
+  // that failed is tried again only once a flip made a tetrahedron with it. Across the energy
+  // passes (relaxation in between), one is skipped only while nothing it depends on has changed
+  // (Tet_mesh_3's stamps, which the relaxation sets too): it would fail again, so skipping it
+  // changes no result. The quality passes (no relaxation in between) skip what failed while its
+  // own vertices are unchanged
+  if(m_tried_criterion != int(c) || m_tried_floor != m_to.rho_pass_min_dihedral) {
     m_tried_edges.clear();
     m_tried_faces.clear();
     m_tried_criterion = int(c);
     m_tried_floor = m_to.rho_pass_min_dihedral;
   }
+  const std::uint64_t pass_start = m.stamp_counter + 1; // later stamps: failures of this pass
   ++m_tstats.flip_passes;
   std::size_t n = 0;
   const std::size_t cap = 50 * (m.number_of_tetrahedra() + 10);
@@ -120,7 +125,11 @@ std::size_t Tet_optimizer_3<MetricField>::flip_pass(Criterion c, std::vector<int
       const int a = T[(k + 1) % 4], b = T[(k + 2) % 4], cc = T[(k + 3) % 4];
       const Tet_face_key f(a, b, cc);
       const std::uint64_t* tried = m_tried_faces.find(f);
-      if(tried && (c == ENERGY || !m.changed_since({{a, b, cc, a}}, *tried))) continue;
+      // the flip of face (a, b, cc) depends on its two tetrahedra and on whether the edge between
+      // their apexes exists: a change stamps a, b or cc, or the apex T[k]
+      if(tried && (c == ENERGY ? *tried >= pass_start || !m.changed_since({{a, b, cc, T[k]}}, *tried)
+                               : !m.changed_since({{a, b, cc, a}}, *tried)))
+        continue;
       done = try_flip_23(t, k, c);
       if(!done) m_tried_faces.set(f, ++m.stamp_counter);
     }
@@ -128,7 +137,11 @@ std::size_t Tet_optimizer_3<MetricField>::flip_pass(Criterion c, std::vector<int
       const int a = T[E[e][0]], b = T[E[e][1]];
       const std::uint64_t key = tet_edge_key(a, b);
       const std::uint64_t* tried = m_tried_edges.find(key);
-      if(tried && (c == ENERGY || !m.changed_since({{a, b, a, b}}, *tried))) continue;
+      // the removal of edge (a, b) depends on its ring of tetrahedra and on the chords between
+      // its ring vertices elsewhere: a change stamps a, b or a ring vertex
+      if(tried && (c == ENERGY ? *tried >= pass_start || !m.edge_star_changed_since(a, b, *tried)
+                               : !m.changed_since({{a, b, a, b}}, *tried)))
+        continue;
       done = try_edge_removal(a, b, c);
       if(!done) m_tried_edges.set(key, ++m.stamp_counter);
     }
