@@ -378,38 +378,46 @@ TEST(Volume3_, FlatStampMapAnswersAsAnUnorderedMap)
   Flat_stamp_map<Tet_face_key, Tet_face_hash> faces;
   std::unordered_map<std::uint64_t, std::uint64_t> ref;
   std::mt19937 rng(3);
+  // stamps as 32-bit offsets from the base: from 2^40 on
+  const std::uint64_t base = std::uint64_t(1) << 40;
+  flat.release(base);
+  std::uint64_t got = 0;
   for(int step = 0; step < 400000; ++step) {
     const std::uint64_t k = tet_edge_key(int(rng() % 3000), int(rng() % 3000));
     const unsigned op = rng() % 100;
     if(op < 50) {
-      flat.set(k, std::uint64_t(step));
-      ref[k] = std::uint64_t(step);
+      flat.set(k, base + std::uint64_t(step));
+      ref[k] = base + std::uint64_t(step);
     } else if(op < 75) {
       flat.erase(k);
       ref.erase(k);
     } else if(op == 99 && step % 7 == 0) {
-      flat.clear();
+      flat.clear(base);
       ref.clear();
     }
     const auto it = ref.find(k);
-    const std::uint64_t* f = flat.find(k);
-    ASSERT_EQ(f != nullptr, it != ref.end()) << "step " << step;
-    if(f) ASSERT_EQ(*f, it->second);
+    const bool f = flat.find(k, got);
+    ASSERT_EQ(f, it != ref.end()) << "step " << step;
+    if(f) ASSERT_EQ(got, it->second);
   }
+  for(const auto& kv : ref) ASSERT_TRUE(flat.find(kv.first, got) && got == kv.second);
+  // retain: only the keys kept stay, the others are gone
+  ASSERT_FALSE(ref.empty());
+  flat.retain([](std::uint64_t k) { return k % 3 == 0; });
   for(const auto& kv : ref) {
-    const std::uint64_t* f = flat.find(kv.first);
-    ASSERT_TRUE(f && *f == kv.second);
+    if(kv.first % 3 == 0) ASSERT_TRUE(flat.find(kv.first, got) && got == kv.second);
+    else ASSERT_FALSE(flat.find(kv.first, got));
   }
   // face keys: any vertex order names the same face
   faces.set(Tet_face_key(5, 1, 9), 42);
-  ASSERT_TRUE(faces.find(Tet_face_key(9, 5, 1)) && *faces.find(Tet_face_key(1, 9, 5)) == 42);
-  EXPECT_EQ(faces.find(Tet_face_key(5, 1, 8)), nullptr);
+  ASSERT_TRUE(faces.find(Tet_face_key(9, 5, 1), got) && got == 42);
+  EXPECT_FALSE(faces.find(Tet_face_key(5, 1, 8), got));
   faces.erase(Tet_face_key(1, 5, 9));
-  EXPECT_EQ(faces.find(Tet_face_key(5, 1, 9)), nullptr);
+  EXPECT_FALSE(faces.find(Tet_face_key(5, 1, 9), got));
   // 70 000 epochs: the 16-bit epoch wraps and still empties the table
   for(int e = 0; e < 70000; ++e) {
-    faces.clear();
-    EXPECT_EQ(faces.find(Tet_face_key(1, 2, 3)), nullptr);
+    faces.clear(0);
+    EXPECT_FALSE(faces.find(Tet_face_key(1, 2, 3), got));
     faces.set(Tet_face_key(1, 2, 3), std::uint64_t(e));
   }
 }

@@ -84,7 +84,8 @@ template <typename MetricField>
 std::size_t Tet_optimizer_3<MetricField>::flip_pass(Criterion c, std::vector<int> stack)
 {
   Tet_mesh_3& m = m_mesh;
-  if(stack.empty())
+  const bool full = stack.empty();
+  if(full)
     for(int t = 0; t < int(m.tet.size()); ++t) if(m.alive[t]) stack.push_back(t);
   if(m_in_stack.size() < m.tet.size()) m_in_stack.resize(m.tet.size(), 0);
   std::vector<int> uniq;
@@ -96,13 +97,30 @@ std::size_t Tet_optimizer_3<MetricField>::flip_pass(Criterion c, std::vector<int
   // (Tet_mesh_3's stamps, which the relaxation sets too): it would fail again, so skipping it
   // changes no result. The quality passes (no relaxation in between) skip what failed while its
   // own vertices are unchanged
-  if(m_tried_criterion != int(c) || m_tried_floor != m_to.rho_pass_min_dihedral) {
-    m_tried_edges.clear();
-    m_tried_faces.clear();
+  // (the memory of the energy passes is the largest: freed; and forgotten before the stamps
+  // run past what the memory can hold)
+  if(m_tried_criterion != int(c) || m_tried_floor != m_to.rho_pass_min_dihedral ||
+     m.stamp_counter - m_tried_edges.base() > m_tried_edges.max_offset() / 2) {
+    m_tried_edges.release(m.stamp_counter);
+    m_tried_faces.release(m.stamp_counter);
     m_tried_criterion = int(c);
     m_tried_floor = m_to.rho_pass_min_dihedral;
   }
   const std::uint64_t pass_start = m.stamp_counter + 1; // later stamps: failures of this pass
+  // a pass over the whole mesh first forgets the edges and faces that are gone (the memory
+  // would otherwise keep every edge and face that ever failed)
+  if(full) {
+    m_tried_edges.retain([&m](std::uint64_t k) {
+      const int a = int(k >> 32), b = int(k & 0xffffffffu);
+      return m.vertex_alive[a] && m.vertex_alive[b] && m.edge_exists(a, b);
+    });
+    m_tried_faces.retain([&m](const Tet_face_key& f) {
+      if(!m.vertex_alive[f.v[0]] || !m.vertex_alive[f.v[1]] || !m.vertex_alive[f.v[2]]) return false;
+      for(int t : m.inc[f.v[0]])
+        if(Tet_mesh_3::has(m.tet[t], f.v[1]) && Tet_mesh_3::has(m.tet[t], f.v[2])) return true;
+      return false;
+    });
+  }
   ++m_tstats.flip_passes;
   std::size_t n = 0;
   const std::size_t cap = 50 * (m.number_of_tetrahedra() + 10);
@@ -124,11 +142,12 @@ std::size_t Tet_optimizer_3<MetricField>::flip_pass(Criterion c, std::vector<int
     for(int k = 0; k < 4 && !done; ++k) {
       const int a = T[(k + 1) % 4], b = T[(k + 2) % 4], cc = T[(k + 3) % 4];
       const Tet_face_key f(a, b, cc);
-      const std::uint64_t* tried = m_tried_faces.find(f);
+      std::uint64_t tried;
       // the flip of face (a, b, cc) depends on its two tetrahedra and on whether the edge between
       // their apexes exists: a change stamps a, b or cc, or the apex T[k]
-      if(tried && (c == ENERGY ? *tried >= pass_start || !m.changed_since({{a, b, cc, T[k]}}, *tried)
-                               : !m.changed_since({{a, b, cc, a}}, *tried)))
+      if(m_tried_faces.find(f, tried) &&
+         (c == ENERGY ? tried >= pass_start || !m.changed_since({{a, b, cc, T[k]}}, tried)
+                      : !m.changed_since({{a, b, cc, a}}, tried)))
         continue;
       done = try_flip_23(t, k, c);
       if(!done) m_tried_faces.set(f, ++m.stamp_counter);
@@ -136,11 +155,12 @@ std::size_t Tet_optimizer_3<MetricField>::flip_pass(Criterion c, std::vector<int
     for(int e = 0; e < 6 && !done; ++e) {
       const int a = T[E[e][0]], b = T[E[e][1]];
       const std::uint64_t key = tet_edge_key(a, b);
-      const std::uint64_t* tried = m_tried_edges.find(key);
+      std::uint64_t tried;
       // the removal of edge (a, b) depends on its ring of tetrahedra and on the chords between
       // its ring vertices elsewhere: a change stamps a, b or a ring vertex
-      if(tried && (c == ENERGY ? *tried >= pass_start || !m.edge_star_changed_since(a, b, *tried)
-                               : !m.changed_since({{a, b, a, b}}, *tried)))
+      if(m_tried_edges.find(key, tried) &&
+         (c == ENERGY ? tried >= pass_start || !m.edge_star_changed_since(a, b, tried)
+                      : !m.changed_since({{a, b, a, b}}, tried)))
         continue;
       done = try_edge_removal(a, b, c);
       if(!done) m_tried_edges.set(key, ++m.stamp_counter);
