@@ -90,6 +90,8 @@ public:
     rebuild();
   }
   std::size_t capacity() const { return m_slots.size(); }
+  /// the slots in use (live keys and tombstones)
+  std::size_t used() const { return m_used; }
   /// empties the map; the stamps set next are at least new_base
   void clear(std::uint64_t new_base)
   {
@@ -128,7 +130,10 @@ private:
   /// and the new table are never allocated together
   void rebuild()
   {
+    std::size_t count = 0;
+    for(const Slot& s : m_slots) count += (s.epoch == m_epoch && s.live);
     std::vector<std::pair<Key, std::uint32_t>> live;
+    live.reserve(count);
     for(const Slot& s : m_slots)
       if(s.epoch == m_epoch && s.live) live.push_back({s.key, s.offset});
     std::size_t n = 1024;

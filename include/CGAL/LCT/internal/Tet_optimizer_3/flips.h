@@ -108,8 +108,9 @@ std::size_t Tet_optimizer_3<MetricField>::flip_pass(Criterion c, std::vector<int
   }
   const std::uint64_t pass_start = m.stamp_counter + 1; // later stamps: failures of this pass
   // a pass over the whole mesh first forgets the edges and faces that are gone (the memory
-  // would otherwise keep every edge and face that ever failed)
-  if(full) {
+  // would otherwise keep every edge and face that ever failed), and so does any pass once the
+  // memory holds more faces than the mesh has
+  if(full || m_tried_faces.used() > 3 * m.number_of_tetrahedra()) {
     m_tried_edges.retain([&m](std::uint64_t k) {
       const int a = int(k >> 32), b = int(k & 0xffffffffu);
       return m.vertex_alive[a] && m.vertex_alive[b] && m.edge_exists(a, b);
