@@ -33,6 +33,8 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <vector>
@@ -77,6 +79,9 @@ public:
     if(m_tris.empty()) throw Invalid_input_error("reference surface: all faces are degenerate");
     m_tree = std::make_unique<Tree>(m_tris.begin(), m_tris.end());
     m_tree->accelerate_distance_queries();
+    std::size_t cache_size = 64;
+    while(cache_size < 4096 && cache_size < m_tris.size()) cache_size *= 2;
+    m_cache.resize(cache_size);
     V3 lo = p[0], hi = p[0];
     for(const V3& x : p) { lo = lo.cwiseMin(x); hi = hi.cwiseMax(x); }
     m_diagonal = (hi - lo).norm();
@@ -94,6 +99,14 @@ public:
     // the last answer also answers its own point: a projected position is located again at once
     // for its metric (Surface_geometry::metric), which then costs no second query
     if(m_last_valid && (x == m_last_query || x == m_last.point)) return m_last;
+    // a point asked before (the line searches, the error scans and the flips ask the same edge
+    // midpoints and trial positions again): a small direct-mapped cache of exact queries
+    Cached& slot = m_cache[cache_slot(x)];
+    if(slot.valid && slot.query == x) {
+      m_last_query = x;
+      m_last = slot.location;
+      return m_last;
+    }
     const auto pp = m_tree->closest_point_and_primitive(pt(x));
     Location l;
     l.point = V3(pp.first.x(), pp.first.y(), pp.first.z());
@@ -110,6 +123,9 @@ public:
     m_last_query = x;
     m_last = l;
     m_last_valid = true;
+    slot.query = x;
+    slot.location = l;
+    slot.valid = true;
     return l;
   }
 
@@ -133,6 +149,22 @@ public:
 
 private:
   static K::Point_3 pt(const V3& x) { return K::Point_3(x[0], x[1], x[2]); }
+  struct Cached
+  {
+    V3 query;
+    Location location;
+    bool valid = false;
+  };
+  std::size_t cache_slot(const V3& x) const
+  {
+    std::uint64_t h = 0;
+    for(int i = 0; i < 3; ++i) {
+      std::uint64_t b;
+      std::memcpy(&b, &x[i], sizeof b);
+      h = (h ^ b) * 0x9E3779B97F4A7C15ull;
+    }
+    return std::size_t(h >> 32) & (m_cache.size() - 1);
+  }
   std::vector<V3> m_points;
   std::vector<M3> m_tensors;
   std::vector<K::Triangle_3> m_tris;
@@ -144,6 +176,7 @@ private:
   mutable V3 m_last_query;
   mutable Location m_last;
   mutable bool m_last_valid = false;
+  mutable std::vector<Cached> m_cache; // a power of two: 64 to 4096 entries, about one per triangle
 };
 
 /// The metric field of a reference surface's vertex tensors, interpolated at the closest point
