@@ -89,7 +89,6 @@ public:
       if(s.epoch == m_epoch && s.live && !keep(s.key)) s.live = false;
     rebuild();
   }
-  std::size_t capacity() const { return m_slots.size(); }
   /// the slots in use (live keys and tombstones)
   std::size_t used() const { return m_used; }
   /// empties the map; the stamps set next are at least new_base

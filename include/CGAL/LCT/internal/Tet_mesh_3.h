@@ -191,6 +191,12 @@ public:
     for(int t : l) if(has(tet[t], o)) return true;
     return false;
   }
+  bool face_exists(const Tet_face_key& f) const
+  {
+    for(int t : inc[f.v[0]])
+      if(has(tet[t], f.v[1]) && has(tet[t], f.v[2])) return true;
+    return false;
+  }
   /// live neighbours of v (the vertices of its star)
   void neighbors(int v, std::vector<int>& out) const
   {

@@ -117,8 +117,7 @@ bool Tet_optimizer_3<MetricField>::try_edge_removal(int a, int b, Criterion c)
   // ENERGY: only a retriangulation of lower energy is wanted (the programme may stop short of the others)
   const double bound = c == ENERGY ? e_old * (1. - 1e-12) : Ring_triangulation_dp::INF;
   double best = solve_edge_removal(a, b, closed, c, false, q_min, bound, dp);
-  if(best == Ring_triangulation_dp::INF) return false;
-  if(c == ENERGY && !(best < e_old * (1. - 1e-12))) return false;
+  if(best == Ring_triangulation_dp::INF || !(best < bound)) return false;
   collect();
   if(c == ENERGY && m_opt.quality_guard > 0) {
     for(int t : m_ring_tets) q_old = std::min(q_old, m.mean_ratio(m.tet[t]));
@@ -127,7 +126,7 @@ bool Tet_optimizer_3<MetricField>::try_edge_removal(int a, int b, Criterion c)
     for(const Tet& t : m_new) ok = ok && m.mean_ratio(t) >= q_min;
     if(!ok) {
       best = solve_edge_removal(a, b, closed, c, true, q_min, bound, dp);
-      if(best == Ring_triangulation_dp::INF || !(best < e_old * (1. - 1e-12))) return false;
+      if(best == Ring_triangulation_dp::INF || !(best < bound)) return false;
       collect();
     }
   }

@@ -116,10 +116,7 @@ std::size_t Tet_optimizer_3<MetricField>::flip_pass(Criterion c, std::vector<int
       return m.vertex_alive[a] && m.vertex_alive[b] && m.edge_exists(a, b);
     });
     m_tried_faces.retain([&m](const Tet_face_key& f) {
-      if(!m.vertex_alive[f.v[0]] || !m.vertex_alive[f.v[1]] || !m.vertex_alive[f.v[2]]) return false;
-      for(int t : m.inc[f.v[0]])
-        if(Tet_mesh_3::has(m.tet[t], f.v[1]) && Tet_mesh_3::has(m.tet[t], f.v[2])) return true;
-      return false;
+      return m.vertex_alive[f.v[0]] && m.vertex_alive[f.v[1]] && m.vertex_alive[f.v[2]] && m.face_exists(f);
     });
   }
   ++m_tstats.flip_passes;
